@@ -8,7 +8,8 @@
 // (the listing's sign).  This program prints both for a preset and a range of |β_A|, the
 // tilt loop again with the stabilising options of docs/errata.md item 24 (a leak on γ with
 // τ_γ = T, and with it the attitude's return, τ = 4 s), and a census of the tilt loop's
-// stability over every preset on a grid of |β_A|² and |ω_A|².
+// stability over every preset on a grid of |β_A|² and |ω_A|², with each option and with
+// the γ-gain bound of item 25, and over the stabilised presets.
 //
 // Usage: linear_analysis [PRESET] [|omega_A| rad/s]
 
@@ -17,6 +18,7 @@
 #include <iostream>
 #include <string>
 #include <utility>
+#include <vector>
 #include <washout/washout.hpp>
 
 int main(int argc, char** argv) {
@@ -60,12 +62,10 @@ int main(int argc, char** argv) {
   // Census: every preset, |β_A|² in {0.01, 1, 9, 100, 900}, |ω_A|² in {1e-4, 0.01, 0.04, 0.25, 1},
   // both horizontal axes; how many points have a root with Re(s) >= 0.
   std::printf("tilt-loop census over the %zu presets (corrected mode):\n", washout::kPresets.size());
-  for (const auto& [leak_T, return_s] : {std::pair{0.0, 0.0}, {1.0, 0.0}, {1.0, 4.0}, {1.0, 2.0}}) {
+  // How many points of the grid have a root with Re(s) >= 0, for parameter sets `sets`.
+  auto census = [&](const std::vector<washout::Parameters>& sets) {
     int unstable = 0, total = 0;
-    for (const washout::Preset& pr : washout::kPresets) {
-      washout::Parameters q = pr.parameters();
-      q.gamma_leak_time = leak_T * q.T;
-      q.attitude_return_time = return_s;
+    for (const washout::Parameters& q : sets) {
       for (double beta_sq : {0.01, 1.0, 9.0, 100.0, 900.0}) {
         for (double omega_sq : {1e-4, 0.01, 0.04, 0.25, 1.0}) {
           for (int axis : {0, 1}) {
@@ -75,9 +75,32 @@ int main(int argc, char** argv) {
         }
       }
     }
-    std::printf("  leak %s, return %s: %d of %d points unstable\n", leak_T > 0 ? "tau = T" : "off",
-                return_s > 0 ? (std::to_string(static_cast<int>(return_s)) + " s").c_str() : "off",
-                unstable, total);
+    return std::pair{unstable, total};
+  };
+  struct Option {
+    const char* label;
+    double leak_T, return_s, gain_fraction;
+  };
+  for (const Option& o : {Option{"leak off, return off", 0, 0, 0},
+                          Option{"leak tau = T, return off", 1, 0, 0},
+                          Option{"leak tau = T, return 4 s", 1, 4, 0},
+                          Option{"leak tau = T, return 2 s", 1, 2, 0},
+                          Option{"leak tau = T, return 4 s, gamma gain <= 1/2 of its limit", 1, 4, 0.5}}) {
+    std::vector<washout::Parameters> sets;
+    for (const washout::Preset& pr : washout::kPresets) {
+      washout::Parameters q = pr.parameters();
+      q.gamma_leak_time = o.leak_T * q.T;
+      q.attitude_return_time = o.return_s;
+      q.tilt_gain_fraction = o.gain_fraction;
+      sets.push_back(q);
+    }
+    const auto [unstable, total] = census(sets);
+    std::printf("  %s: %d of %d points unstable\n", o.label, unstable, total);
   }
+  std::vector<washout::Parameters> stable;
+  for (const washout::Preset& pr : washout::kStablePresets) stable.push_back(pr.parameters());
+  const auto [unstable, total] = census(stable);
+  std::printf("  the %zu stabilised presets (*-stable): %d of %d points unstable\n", stable.size(),
+              unstable, total);
   return 0;
 }

@@ -23,7 +23,7 @@ function(washout_add_data_test name library)
   endif()
 endfunction()
 
-foreach(t frames_test sensed_test laws_test penalties_test parameters_test presets_test
+foreach(t frames_test sensed_test laws_test penalties_test parameters_test
           linear_test stepper_test property_test classical_test machine_test limiter_test heading_test)
   washout_add_gtest(${t})
 endforeach()
@@ -170,6 +170,11 @@ set(torture "*EveryLawOnEveryFlight*:*AMillionRandomSamples*")
 gtest_discover_tests(pipeline_test DISCOVERY_TIMEOUT 60 TEST_FILTER "-${torture}" TEST_LIST pipeline_fast)
 gtest_discover_tests(pipeline_test DISCOVERY_TIMEOUT 60 TEST_FILTER "${torture}" TEST_LIST pipeline_long
                      PROPERTIES LABELS long TIMEOUT 600)
+
+# A washout fit for the machine: the stabilised presets (their ε fitted on the tasks) and
+# the classical on every flight.
+washout_add_data_test(presets_test washout_replay)
+washout_add_data_test(washout_fit_test washout_replay)
 
 # Host conventions, against constructions and the recorded JSBSim logs of data/jsbsim/.
 washout_add_data_test(hosts_test washout_replay)

@@ -51,6 +51,8 @@ TEST(Classical, SustainedForceBecomesRateLimitedTiltAndTheCabComesToRest) {
 // A roll-rate onset is followed at the rotational scale, then washed out.
 TEST(Classical, RollRateOnsetIsScaledThenWashedOut) {
   ClassicalParameters p;
+  p.limits = {};                // the filter's shaping alone; its own limits are tested apart,
+  p.attitude_return_rate = 1e9;  // with its high-pass's return unclipped
   ClassicalStepper s(p);
   ASSERT_EQ(s.initialize(level(Vector3d::Zero())), Status::kOk);
   ASSERT_EQ(s.step(level(Vector3d::Zero(), Vector3d(0.2, 0, 0))), Status::kOk);
@@ -58,6 +60,25 @@ TEST(Classical, RollRateOnsetIsScaledThenWashedOut) {
   for (int i = 0; i < 600; ++i)
     ASSERT_EQ(s.step(level(Vector3d::Zero(), Vector3d(0.2, 0, 0))), Status::kOk);
   EXPECT_LT(std::abs(s.output().cab_rates.x()), 1e-3);
+}
+
+// The classical's own limits (law_limits.hpp, default kGantryLawLimits): a 0.2 rad/s
+// roll-rate step reaches the rate in steps of h·100 °/s², and a roll held for a minute
+// stops short of 25 ° although the high-pass alone would pass ~30 °.
+TEST(Classical, OwnLimitsBoundTheOnsetAndTheAngle) {
+  ClassicalParameters p;
+  ClassicalStepper s(p);
+  ASSERT_EQ(s.initialize(level(Vector3d::Zero())), Status::kOk);
+  double before = 0, peak = 0;
+  for (int i = 0; i < 1200; ++i) {
+    ASSERT_EQ(s.step(level(Vector3d::Zero(), Vector3d(0.2, 0, 0))), Status::kOk);
+    const double rate = s.output().cab_rates.x();
+    EXPECT_LE(std::abs(rate - before), p.h * p.limits.attitude_accel * (1 + 1e-12));
+    before = rate;
+    peak = std::max(peak, std::abs(s.state().attitude.phi));
+  }
+  EXPECT_LT(peak, p.limits.attitude);
+  EXPECT_GT(peak, 0.5 * p.limits.attitude);
 }
 
 TEST(Classical, BadInputIsRefused) {

@@ -5,6 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <random>
+#include <vector>
+
 #include "test_utils.hpp"
 #include "washout/presets.hpp"
 #include "washout/sensed.hpp"
@@ -157,6 +161,71 @@ TEST(Linear, LeakStabilisesTheTiltLoopAtModerateBeta) {
   const double leak = max_real(tilt_loop_roots(leaky, 1.0, 0.04, 0, Mode::kCorrected));
   EXPECT_GT(leak, 0.0);
   EXPECT_LT(leak, report);
+}
+
+}  // namespace
+}  // namespace washout
+
+namespace washout {
+namespace {
+
+double fastest_root(double b, double P0, double P1, double e1, double e0, double x) {
+  // (s² + e1 s + e0)(s² + b(P1 s + P0)) + x(P1 s + P0), expanded, as a companion matrix.
+  Eigen::Matrix4d c = Eigen::Matrix4d::Zero();
+  c.row(0) << -(b * P1 + e1), -(b * P0 + e1 * b * P1 + e0), -(e1 * b * P0 + e0 * b * P1 + x * P1),
+      -(e0 * b * P0 + x * P0);
+  c(1, 0) = c(2, 1) = c(3, 2) = 1.0;
+  return Eigen::EigenSolver<Eigen::Matrix4d>(c).eigenvalues().real().maxCoeff();
+}
+
+// The closed-form Routh–Hurwitz gain limit against the roots themselves: just below it
+// every root is in the left half-plane, just above it one is not (random loops, with
+// the leak and the return of every size the presets give).
+TEST(Linear, TiltGainLimitIsTheStabilityBoundary) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> lg(-3.0, 3.0);
+  int checked = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const double b = std::pow(10.0, lg(rng)), P0 = std::pow(10.0, lg(rng)),
+                 P1 = std::pow(10.0, lg(rng)), l = std::pow(10.0, lg(rng) / 2),
+                 rho = std::pow(10.0, lg(rng) / 2);
+    const double x = tilt_loop_gain_limit(b, P0, P1, l + rho, l * rho);
+    ASSERT_GT(x, 0.0);
+    EXPECT_LT(fastest_root(b, P0, P1, l + rho, l * rho, 0.99 * x), 0.0) << i;
+    EXPECT_GT(fastest_root(b, P0, P1, l + rho, l * rho, 1.01 * x), 0.0) << i;
+    ++checked;
+  }
+  EXPECT_EQ(checked, 2000);
+  // The report's law (no leak, no return) and a loop without excursion feedback: none.
+  EXPECT_EQ(tilt_loop_gain_limit(1.0, 0.5, 0.3, 0.0, 0.0), 0.0);
+  EXPECT_EQ(tilt_loop_gain_limit(0.0, 0.5, 0.3, 0.7, 0.1), 0.0);
+}
+
+// With the stabilising options every preset's tilt loop is asymptotically stable on the
+// census grid (docs/errata.md item 25): the 26 rows with the leak τ_γ = T, the 4-s
+// return and the gain within half its limit, and the stabilised family as it is.
+TEST(Linear, StabilisedTiltLoopIsStableForEveryPreset) {
+  std::vector<Parameters> all;
+  for (const Preset& pr : kPresets) {
+    Parameters p = pr.parameters();
+    p.gamma_leak_time = p.T;
+    p.attitude_return_time = 4.0;
+    p.tilt_gain_fraction = 0.5;
+    all.push_back(p);
+  }
+  for (const Preset& pr : kStablePresets) all.push_back(pr.parameters());
+  double worst = -1e300;
+  for (const Parameters& p : all) {
+    for (double beta_sq : {0.01, 1.0, 9.0, 100.0, 900.0}) {
+      for (double omega_sq : {1e-4, 0.01, 0.04, 0.25, 1.0}) {
+        for (int axis : {0, 1}) {
+          worst = std::max(worst, max_real(tilt_loop_roots(p, beta_sq, omega_sq, axis,
+                                                           Mode::kCorrected)));
+        }
+      }
+    }
+  }
+  EXPECT_LT(worst, 0.0);
 }
 
 }  // namespace

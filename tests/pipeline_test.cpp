@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "allocation_counter.hpp"
+#include "flights.hpp"
 #include "machine_checks.hpp"
 #include "replay.hpp"
 #include "test_utils.hpp"
@@ -26,31 +27,7 @@ void PrintTo(const Machine& m, std::ostream* os) {
 namespace {
 
 using test::Flight;
-
-// The real and report flights of data/, in the replay format.
-std::vector<Flight> recorded_flights() {
-  std::vector<Flight> out;
-  std::vector<std::string> paths;
-  for (const char* task : {"tracking", "landing", "pullup"})
-    paths.push_back(std::string(WASHOUT_DATA_DIR) + "/" + task + ".csv");
-  const std::filesystem::path jsbsim = std::string(WASHOUT_DATA_DIR) + "/jsbsim";
-  if (std::filesystem::exists(jsbsim)) {
-    for (const auto& e : std::filesystem::directory_iterator(jsbsim)) {
-      const std::string name = e.path().filename().string();
-      if (name.size() > 11 && name.substr(name.size() - 11) == ".replay.csv")
-        paths.push_back(e.path().string());
-    }
-  }
-  std::sort(paths.begin(), paths.end());
-  for (const std::string& p : paths) {
-    double h = 0;
-    const auto frames = replay::load_frames(p, std::nullopt, &h);
-    Flight f{std::filesystem::path(p).filename().string(), h, {}};
-    for (const auto& fr : frames) f.samples.push_back(fr.sample);
-    out.push_back(std::move(f));
-  }
-  return out;
-}
+using test::recorded_flights;
 
 std::vector<Flight> torture_flights() {
   return {test::turn_360(1), test::turn_360(-1), test::holding_pattern(), test::touchdown_spike(),
@@ -182,7 +159,7 @@ TEST_P(PipelineOnMachine, InsideTheLimitsTheCommandIsTheLawsBitForBit) {
 TEST_P(PipelineOnMachine, FreezeHoldsAndParkComesHome) {
   const Machine m = GetParam();
   const Parameters p = find_preset("landing-case2-T10")->parameters(0.05);
-  const Flight f = recorded_flights()[1];  // landing.csv
+  const Flight f = test::recorded_flight("landing.csv");
   Pipeline<Stepperd> pipe(Stepperd(p), m);
   Record r;
   const Vector6d neutral = test::actuators_of(m, Pose{});

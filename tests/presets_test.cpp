@@ -1,11 +1,15 @@
 // Tests of presets.hpp: the 26 rows of Tables 3.2–3.4 and the case definitions of
-// Section 3.2.
+// Section 3.2; the stabilised family kStablePresets and its fit.
 
 #include "washout/presets.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <set>
+#include <string>
+
+#include "replay.hpp"
 
 namespace washout {
 namespace {
@@ -67,6 +71,39 @@ TEST(Presets, SpotValuesFromTheTables) {
   const Preset u = *find_preset("pullup-case2-T10");
   EXPECT_EQ(u.k, 500.0);
   EXPECT_EQ(u.d_z, 16.0);
+}
+
+}  // namespace
+}  // namespace washout
+
+namespace washout {
+namespace {
+
+// Each stabilised preset keeps its task's cab within ±6 ft (unlimited law), and its ε is
+// the report row's or, where larger, the smallest that does: 1 % less lets it out.
+TEST(Presets, StableEpsIsTheReportsOrTheFit) {
+  ASSERT_EQ(kStablePresets.size(), 10u);
+  for (const Preset& p : kStablePresets) {
+    const std::string name = p.name();
+    EXPECT_TRUE(find_preset(name).has_value()) << name;
+    EXPECT_EQ(name, std::string(p.task) + "-case" + std::to_string(p.case_no) + "-stable");
+    const auto base = std::find_if(kPresets.begin(), kPresets.end(), [&](const Preset& r) {
+      return r.figure == p.figure;
+    });
+    ASSERT_NE(base, kPresets.end()) << name;
+    EXPECT_EQ(base->task, p.task);
+    EXPECT_EQ(base->case_no, p.case_no);
+    EXPECT_GE(p.eps, base->eps) << name;
+    const auto frames =
+        replay::load_frames(std::string(WASHOUT_DATA_DIR) + "/" + std::string(p.task) + ".csv",
+                            std::nullopt, nullptr);
+    Parameters q = p.parameters();
+    EXPECT_LE(replay::replay(frames, q).peak_excursion(), 6.0) << name;
+    if (p.eps > base->eps) {
+      q.eps = 0.99 * p.eps;
+      EXPECT_GT(replay::replay(frames, q).peak_excursion(), 6.0) << name << ": not the smallest";
+    }
+  }
 }
 
 }  // namespace

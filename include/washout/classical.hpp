@@ -18,6 +18,7 @@
 
 #include "washout/frames.hpp"
 #include "washout/heading.hpp"
+#include "washout/law_limits.hpp"
 #include "washout/sensed.hpp"
 #include "washout/stepper.hpp"
 
@@ -27,7 +28,7 @@ namespace washout {
 struct ClassicalParameters {
   Vector3d scale{0.6, 0.6, 0.6};  ///< specific-force scale per body axis
   double force_limit = 16.1;      ///< |scaled specific-force deviation| ≤ this, ft/s²
-  double hp_omega = 1.0;          ///< translational high-pass ω_n, rad/s
+  double hp_omega = 1.3;          ///< translational high-pass ω_n, rad/s
   double hp_zeta = 1.0;           ///< its damping ratio
   double hp_break = 0.1;          ///< its first-order break ω_b, rad/s
   double tilt_omega = 1.0;        ///< tilt-coordination low-pass ω, rad/s
@@ -40,6 +41,16 @@ struct ClassicalParameters {
   double gimbal_damping = 0.01;                 ///< as Parameters::gimbal_damping
   HeadingReference heading_reference = HeadingReference::kNone;  ///< as Parameters'
   double yaw_washout = kDefaultYawWashout;                        ///< rad/s, as Parameters'
+  /// The rotational channel's return to neutral: its first-order high-pass, written as
+  /// λ̇ = scale·ω − ω_b λ, has the return term −ω_b λ clipped to ±attitude_return_rate,
+  /// so that the cab comes home below the perception threshold (docs/errata.md item 26).
+  double attitude_return_rate = 2.0 * M_PI / 180.0;  ///< rad/s
+  /// The translational channel's recovery from the acceleration bound: the cab tracks the
+  /// unbounded filter's trajectory through ω_r² Δr + 2ω_r Δṙ, so a clipped onset leaves
+  /// no lasting offset (docs/errata.md item 26).
+  double recovery_omega = 1.0;  ///< ω_r, rad/s
+  /// The law's own limits (law_limits.hpp); by default the stabilised presets' (item 26).
+  LawLimits limits = kGantryLawLimits;
 
   /// Throws std::invalid_argument naming the field and its value.
   void validate() const {
@@ -61,6 +72,9 @@ struct ClassicalParameters {
       fail("gimbal_damping", gimbal_damping);
     }
     positive("yaw_washout", yaw_washout);
+    positive("attitude_return_rate", attitude_return_rate);
+    positive("recovery_omega", recovery_omega);
+    limits.validate("washout::ClassicalParameters");
   }
 
  private:
@@ -132,7 +146,6 @@ class ClassicalStepper {
     hp1_ = detail::Biquad3::first_order(1, 0, p_.hp_break, h);           // s/(s + ω_b)
     const double wt = p_.tilt_omega;
     lp_ = detail::Biquad3::second_order(0, 0, wt * wt, 2 * p_.tilt_zeta * wt, wt * wt, h);
-    rot_hp_ = detail::Biquad3::first_order(1, 0, p_.rotation_break, h);
   }
 
   [[nodiscard]] const ClassicalParameters& parameters() const { return p_; }
@@ -156,7 +169,6 @@ class ClassicalStepper {
     tilt_ = tilt_target(lp_.settle(Vector3d(f.x(), f.y(), 0.0)));
     out_.cab.attitude = GimbalAngles<double>::from_vector(Vector3d(tilt_.x(), tilt_.y(), 0.0));
     hp1_.settle(hp2_.settle(C_body_inertial(out_.cab.attitude).transpose() * f));
-    (void)rot_hp_.settle(p_.rotation_scale * s.omega);
     attitude_hp_.setZero();
     initialized_ = true;
     return Status::kOk;
@@ -213,7 +225,15 @@ class ClassicalStepper {
     // third-order high-pass, integrated twice.
     const Vector3d f = scaled(out.aircraft.beta);
     const Vector3d accel_demand = C_c.transpose() * f;
-    const Vector3d accel = hp1_(hp2_(accel_demand));
+    // The filter's own trajectory, and the cab's: the same while the bound is idle.
+    const Vector3d accel_free = hp1_(hp2_(accel_demand));
+    const double wr = p_.recovery_omega;
+    const Vector3d accel = clip_change(
+        Vector3d(accel_free + wr * wr * (position_free_ - x.position) +
+                 2 * wr * (velocity_free_ - x.velocity)),
+        Vector3d::Zero().eval(), p_.limits.accel);
+    position_free_ += h * velocity_free_ + 0.5 * h * h * accel_free;
+    velocity_free_ += h * accel_free;
     out.cab_accel = accel;
     out.a = accel - s.accel;
     out.cab.position = x.position + h * x.velocity + 0.5 * h * h * accel;
@@ -225,11 +245,17 @@ class ClassicalStepper {
     const Vector3d tilt_rate = (target - tilt_).cwiseMax(-max_step).cwiseMin(max_step) / h;
     tilt_ += h * tilt_rate;
 
-    // Rotational channel: scaled body rates, first-order high-pass, to gimbal rates.
-    const Vector3d omega_hp = rot_hp_(p_.rotation_scale * s.omega);
-    const Vector3d rates_hp = gimbal_rates(trig_c, omega_hp, p_.gimbal_damping);
-    attitude_hp_ += h * rates_hp;
-    out.cab_rates = rates_hp + tilt_rate;
+    // Rotational channel: scaled body rates to gimbal rates, the high-pass's return to
+    // neutral at most attitude_return_rate; the law's limits on the total rates, the
+    // change being the rotational channel's.
+    const Vector3d rates_hp =
+        gimbal_rates(trig_c, Vector3d(p_.rotation_scale * s.omega), p_.gimbal_damping) +
+        return_to_neutral(attitude_hp_, 1.0 / p_.rotation_break, p_.attitude_return_rate);
+    Vector3d rates = rates_hp + tilt_rate;
+    rates += soft_attitude_cut(x.attitude.vector(), rates, p_.limits.attitude);
+    rates = clip_change(rates, out_.cab_rates, h * p_.limits.attitude_accel);
+    attitude_hp_ += h * (rates - tilt_rate);
+    out.cab_rates = rates;
     out.cab.attitude =
         GimbalAngles<double>::from_vector(attitude_hp_ + Vector3d(tilt_.x(), tilt_.y(), 0.0));
     out.cab_sensed = sense(C_c, accel, Vector3d(F_rates(trig_c) * out.cab_rates), g);
@@ -239,9 +265,11 @@ class ClassicalStepper {
   }
 
   ClassicalParameters p_;
-  detail::Biquad3 hp2_, hp1_, lp_, rot_hp_;
+  detail::Biquad3 hp2_, hp1_, lp_;
   Vector3d tilt_ = Vector3d::Zero();         ///< (φ, θ, 0) of tilt coordination
   Vector3d attitude_hp_ = Vector3d::Zero();  ///< gimbal angles of the rotational channel
+  Vector3d position_free_ = Vector3d::Zero();  ///< the filter's unbounded trajectory, ft
+  Vector3d velocity_free_ = Vector3d::Zero();  ///< and its velocity, ft/s
   HeadingFilter<double> heading_;            ///< the reference heading
   Output out_{};
   bool initialized_ = false;

@@ -141,6 +141,38 @@ template <class Scalar>
   return -gamma_rate_eq268(alpha_c, C_c, pv);
 }
 
+/// The largest loop gain x ≥ 0 for which the linearised residual-tilt loop of one
+/// horizontal axis (x with pitch, y with roll; docs/errata.md items 24 and 25),
+///   (s² + e1 s + e0)(s² + b (P1 s + P0)) + x (P1 s + P0) = 0,
+/// has every root in the open left half-plane (0 when none does).  b is the excursion
+/// feedback's gain (the shrink factor times β_A², or its floor), P0 = ε T²/(2d²) and
+/// P1 = ε T³/(3d²) are p_v's position and velocity coefficients (eq. 2.93), e1 = ℓ + ρ
+/// and e0 = ℓρ come from the γ leak and the attitude return, and x = g²G for the gain G
+/// that multiplies γ in ω_c (G = |ω_A|²/k, eq. 2.98).
+///
+/// Routh–Hurwitz for s⁴ + a3 s³ + a2 s² + a1 s + a0, with a1 = b1 + P1 x and
+/// a0 = b0 + P0 x linear in x: every a_i > 0 for x ≥ 0, and
+///   Δ3 = a1(a3 a2 − a1) − a3² a0 = −P1² x² + [P1(a3 a2 − 2 b1) − a3² P0] x + Δ3(0) > 0
+/// (which, the a_i being positive, implies a3 a2 > a1).  Δ3(0) ≥ 0, since at x = 0 the
+/// polynomial is a product of two Hurwitz quadratics, so the admissible x are [0, root).
+/// With e1 = e0 = 0 (the report's law) the root is 0 whatever b is: the loop is unstable
+/// for any tilt gain (item 24); with b = 0 (β_A = 0, no floor) it is 0 as well.
+template <class Scalar>
+[[nodiscard]] Scalar tilt_loop_gain_limit(Scalar b, Scalar P0, Scalar P1, Scalar e1, Scalar e0) {
+  const Scalar a3 = b * P1 + e1;
+  const Scalar a2 = b * P0 + e1 * b * P1 + e0;
+  const Scalar b1 = e1 * b * P0 + e0 * b * P1;
+  const Scalar b0 = e0 * b * P0;
+  const Scalar p = a3 * a2;
+  const Scalar d0 = std::max(Scalar(0), b1 * (p - b1) - a3 * a3 * b0);
+  const Scalar B = P1 * (p - Scalar(2) * b1) - a3 * a3 * P0;
+  const Scalar A = P1 * P1;
+  const Scalar r = std::sqrt(B * B + Scalar(4) * A * d0);
+  // The positive root of −A x² + B x + d0, written without cancellation for either sign of B.
+  if (B > Scalar(0)) return (B + r) / (Scalar(2) * A);
+  return r - B > Scalar(0) ? Scalar(2) * d0 / (r - B) : Scalar(0);
+}
+
 /// η of the listing (statements 5 and 6): −[α_A/(1 − K_β/XXX) + K_β β_A]/β_A², with
 /// XXX = ξ/β_A.  −α_c × η equals eq. (2.68) wherever it is defined; eq. (2.99) prints
 /// η without the leading minus (docs/errata.md).  Divides by β_A² and, for K_β ≠ 0, by

@@ -12,6 +12,7 @@
 /// (docs/errata.md).
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <array>
 #include <complex>
 
@@ -53,28 +54,34 @@ struct LinearCoefficients {
 /// (eq. 2.68 forward): the latter always has a real positive root.  `axis` 0 or 1.
 /// A leak on γ and the attitude's return to neutral (Parameters::gamma_leak_time,
 /// attitude_return_time; corrected mode) add damping and stiffness to the first equation
-/// (docs/errata.md item 24).
+/// (docs/errata.md item 24); the γ-gain bound (tilt_gain_fraction, item 25) caps κ.
+/// β_A² and ω_A² are floored as the stepper floors them.
 [[nodiscard]] inline std::array<std::complex<double>, 4> tilt_loop_roots(const Parameters& p,
                                                                          double beta_A_sq,
                                                                          double omega_A_sq,
                                                                          int axis, Mode mode) {
-  const double d = axis == 0 ? p.d_x : p.d_y;
-  const double c = p.eps * beta_A_sq / (d * d);
+  const PvCoefficients<double> pv(p);
+  const double P0 = pv.position[axis], P1 = pv.velocity[axis];  // ε T²/(2d²), ε T³/(3d²)
+  const double b = std::max(beta_A_sq, p.effective_beta_floor_sq());      // c = b ε/d²
   const double sigma = mode == Mode::kCorrected ? 1.0 : -1.0;
-  const double g_kappa = sigma * p.g * omega_A_sq * p.g * p.eps / (p.k * d * d);
-  const double T2 = p.T * p.T / 2.0, T3 = p.T * p.T * p.T / 3.0;
+  // x = g²G with G = ω_A²/k, the gain on γ in ω_c: g κ = x ε/d².
+  double x = p.g * p.g * std::max(omega_A_sq, p.omega_floor_sq) / p.k;
   // With the leak ℓ = 1/τ_γ (Parameters::gamma_leak_time) and the attitude return
   // ρ = 1/τ (attitude_return_time, in its unclipped, small-signal range), θ̇ = aγ − ρθ and
   // γ̇ = bP − ℓγ give θ̈ + (ℓ + ρ)θ̇ + ℓρθ = σκP, so with q(s) = T²/2 + T³s/3
   //   (s² + (ℓ + ρ)s + ℓρ)(s² + c q(s)) + σgκ q(s) = 0   (ℓ = ρ = 0: the report's law).
-  const double leak = p.gamma_leak_time > 0 ? 1.0 / p.gamma_leak_time : 0.0;
-  const double home = p.attitude_return_time > 0 ? 1.0 / p.attitude_return_time : 0.0;
+  const bool corrected = mode == Mode::kCorrected;
+  const double leak = corrected && p.gamma_leak_time > 0 ? 1.0 / p.gamma_leak_time : 0.0;
+  const double home = corrected && p.attitude_return_time > 0 ? 1.0 / p.attitude_return_time : 0.0;
   const double e1 = leak + home, e0 = leak * home;
+  if (corrected && p.tilt_gain_fraction > 0) {
+    x = std::min(x, p.tilt_gain_fraction * tilt_loop_gain_limit(b, P0, P1, e1, e0));
+  }
   // Monic quartic s⁴ + a3 s³ + a2 s² + a1 s + a0 as a companion matrix.
-  const double a3 = T3 * c + e1;
-  const double a2 = T2 * c + e1 * T3 * c + e0;
-  const double a1 = e1 * T2 * c + e0 * T3 * c + T3 * g_kappa;
-  const double a0 = e0 * T2 * c + T2 * g_kappa;
+  const double a3 = b * P1 + e1;
+  const double a2 = b * P0 + e1 * b * P1 + e0;
+  const double a1 = e1 * b * P0 + e0 * b * P1 + sigma * x * P1;
+  const double a0 = e0 * b * P0 + sigma * x * P0;
   Eigen::Matrix4d companion = Eigen::Matrix4d::Zero();
   companion.row(0) << -a3, -a2, -a1, -a0;
   companion(1, 0) = companion(2, 1) = companion(3, 2) = 1.0;

@@ -3,11 +3,14 @@
 /// The washout's adjustable parameters (Report Section 3.2, Appendix IV) as one
 /// validated aggregate.
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 #include <string_view>
+
+#include "washout/law_limits.hpp"
 
 namespace washout {
 
@@ -71,6 +74,12 @@ struct Parameters {
   /// max(|ω_A|², floor) stand in their place (docs/reliability.md).
   double beta_floor_sq = 0.0;   ///< (ft/s²)²
   double omega_floor_sq = 0.0;  ///< (rad/s)²
+  /// The translational return at trim (corrected mode; docs/errata.md item 26): a floor
+  /// on |β_A|² chosen so that at β_A = 0 the excursion feedback of eq. (2.102) has this
+  /// natural frequency ω_n on the widest axis, A2 = ω_n², i.e. 2 d_max² ω_n²/(ε T²); its
+  /// damping ratio is then T ω_n/3.  The larger of it and beta_floor_sq is used.  0, the
+  /// default: no such floor.
+  double trim_return_frequency = 0.0;  ///< ω_n, rad/s
   HeadingReference heading_reference = HeadingReference::kNone;
   double yaw_washout = kDefaultYawWashout;  ///< break frequency of kWashout, rad/s
   /// Return of the cab's attitude to neutral (corrected mode; docs/errata.md item 23):
@@ -87,6 +96,22 @@ struct Parameters {
   /// axis (corrected mode); 0, the default, leaves it free.  The rest of ω_c − ω_A (the
   /// onset shaping of K_ω) is not bounded.
   double tilt_rate_max = 0.0;  ///< rad/s
+  /// A bound on the γ loop's gain (corrected mode; docs/errata.md item 25): per
+  /// horizontal axis, the gain on γ in ω_c is held to this fraction of the largest that
+  /// keeps the linearised tilt loop asymptotically stable (`tilt_loop_gain_limit`), for
+  /// the step's β_A, leak and attitude return.  0, the default, leaves it free; 0.5 gives
+  /// a gain margin of 2.  Without a leak or a return the limit is 0: no residual tilt.
+  double tilt_gain_fraction = 0.0;
+  /// Limits the law keeps by itself (corrected mode; law_limits.hpp, errata item 26).
+  LawLimits limits;
+
+  /// The floor on |β_A|² the laws use: beta_floor_sq, or trim_return_frequency's if larger.
+  [[nodiscard]] double effective_beta_floor_sq() const {
+    const double d_max = std::max({d_x, d_y, d_z});
+    const double w = trim_return_frequency;
+    const double trim_floor = w > 0 && eps > 0 ? 2.0 * d_max * d_max * w * w / (eps * T * T) : 0.0;
+    return std::max(beta_floor_sq, trim_floor);
+  }
 
   /// Throws std::invalid_argument naming the first invalid field and its value.
   void validate() const {
@@ -104,11 +129,16 @@ struct Parameters {
     check_non_negative("gimbal_damping", gimbal_damping);
     check_non_negative("beta_floor_sq", beta_floor_sq);
     check_non_negative("omega_floor_sq", omega_floor_sq);
+    check_non_negative("trim_return_frequency", trim_return_frequency);
     check_positive("yaw_washout", yaw_washout);
     check_non_negative("attitude_return_time", attitude_return_time);
     check_positive("attitude_return_rate", attitude_return_rate);
     check_non_negative("gamma_leak_time", gamma_leak_time);
     check_non_negative("tilt_rate_max", tilt_rate_max);
+    limits.validate("washout::Parameters");
+    if (!(tilt_gain_fraction >= 0.0 && tilt_gain_fraction < 1.0)) {
+      fail("tilt_gain_fraction", tilt_gain_fraction, ">= 0 and < 1, the stability limit");
+    }
     if (mode != Mode::kCorrected && mode != Mode::kListing) {
       throw std::invalid_argument("washout::Parameters: mode is not a known Mode");
     }

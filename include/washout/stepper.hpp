@@ -12,11 +12,13 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 #include <string_view>
 
 #include "washout/frames.hpp"
 #include "washout/heading.hpp"
 #include "washout/sample.hpp"
+#include "washout/law_limits.hpp"
 #include "washout/laws.hpp"
 #include "washout/parameters.hpp"
 #include "washout/sensed.hpp"
@@ -118,14 +120,22 @@ class Stepper {
         K_beta_(static_cast<Scalar>(params_.K_beta)),
         K_omega_(static_cast<Scalar>(params_.K_omega)),
         damping_(static_cast<Scalar>(params_.gimbal_damping)),
-        beta_floor_sq_(static_cast<Scalar>(params_.beta_floor_sq)),
+        beta_floor_sq_(static_cast<Scalar>(params_.effective_beta_floor_sq())),
         omega_floor_sq_(static_cast<Scalar>(params_.omega_floor_sq)),
         return_time_(static_cast<Scalar>(params_.attitude_return_time)),
         return_rate_(static_cast<Scalar>(params_.attitude_return_rate)),
         tilt_rate_max_(static_cast<Scalar>(params_.tilt_rate_max)),
         leak_factor_(params_.gamma_leak_time > 0
                          ? static_cast<Scalar>(1.0 / (1.0 + params_.h / params_.gamma_leak_time))
-                         : Scalar(1)) {}
+                         : Scalar(1)),
+        tilt_gain_fraction_(static_cast<Scalar>(params_.tilt_gain_fraction)),
+        attitude_limit_(static_cast<Scalar>(params_.limits.attitude)),
+        accel_limit_(static_cast<Scalar>(params_.limits.accel)),
+        attitude_accel_limit_(static_cast<Scalar>(params_.limits.attitude_accel)),
+        e1_(static_cast<Scalar>(inverse_or_zero(params_.gamma_leak_time) +
+                                inverse_or_zero(params_.attitude_return_time))),
+        e0_(static_cast<Scalar>(inverse_or_zero(params_.gamma_leak_time) *
+                                inverse_or_zero(params_.attitude_return_time))) {}
 
   [[nodiscard]] const Parameters& parameters() const { return params_; }
   [[nodiscard]] bool initialized() const { return initialized_; }
@@ -202,6 +212,8 @@ class Stepper {
   }
 
  private:
+  static double inverse_or_zero(double time) { return time > 0 ? 1.0 / time : 0.0; }
+
   // Quantities both modes need at the start of a step.
   void sense_aircraft(const Sample& s, const Matrix3<Scalar>& C_A, Output& out) const {
     out.aircraft = sense(C_A, s.accel, s.omega, g_);
@@ -231,22 +243,41 @@ class Stepper {
     out.cab_accel = s.accel + tw.a;  // eq. (2.94)
     RotationalWashout<Scalar> rw =
         rotational_washout(x.gamma, s.omega, k_, K_omega_, omega_floor_sq_);
-    if (tilt_rate_max_ > Scalar(0)) {
-      // The residual-tilt part of ω_c − ω_A, bounded (Parameters::tilt_rate_max).
-      const Vector3<Scalar> tilt =
-          (rw.factor * std::max(s.omega.squaredNorm(), omega_floor_sq_) / k_) * x.gamma;
-      rw.omega_c += tilt.cwiseMax(-tilt_rate_max_).cwiseMin(tilt_rate_max_) - tilt;
+    if (tilt_gain_fraction_ > Scalar(0) || tilt_rate_max_ > Scalar(0)) {
+      // The residual-tilt part of ω_c − ω_A, G·γ, bounded (errata items 24 and 25).
+      const Scalar G = rw.factor * std::max(s.omega.squaredNorm(), omega_floor_sq_) / k_;
+      const Vector3<Scalar> tilt = G * x.gamma;
+      Vector3<Scalar> bounded = tilt;
+      if (tilt_gain_fraction_ > Scalar(0) && G > Scalar(0)) {
+        // Roll (body x) tilts the y channel, pitch (body y) the x channel.
+        const Scalar b = tw.factor * tw.gain;
+        for (const auto& [body, axis] : {std::pair{0, 1}, std::pair{1, 0}}) {
+          const Scalar G_max = tilt_gain_fraction_ / (g_ * g_) *
+                               tilt_loop_gain_limit(b, pv_coeff_.position[axis],
+                                                    pv_coeff_.velocity[axis], e1_, e0_);
+          if (G > G_max) bounded[body] *= G_max / G;
+        }
+      }
+      if (tilt_rate_max_ > Scalar(0)) {
+        bounded = bounded.cwiseMax(-tilt_rate_max_).cwiseMin(tilt_rate_max_);
+      }
+      rw.omega_c += bounded - tilt;
     }
     out.cab_sensed = sense(C_c, out.cab_accel, rw.omega_c, g_);  // ω_c of eq. (2.98)
     out.gamma_rate = gamma_rate_corrected(out.cab_sensed.alpha, C_c, out.p_v);
     out.cab_rates = gimbal_rates(trig_c, rw.omega_c, damping_);  // eq. (2.101)
     if (return_time_ > Scalar(0)) {
       // The attitude's return to neutral (errata item 23), sensed as F·λ̇ like the rest.
-      const Vector3<Scalar> home =
-          (-x.attitude.vector() / return_time_).cwiseMax(-return_rate_).cwiseMin(return_rate_);
+      const Vector3<Scalar> home = return_to_neutral(x.attitude.vector(), return_time_, return_rate_);
       out.cab_rates += home;
       out.cab_sensed.omega += F_rates(trig_c) * home;
     }
+    // The law's own limits on the attitude and its rates' change (law_limits.hpp).
+    Vector3<Scalar> rates = out.cab_rates + soft_attitude_cut(x.attitude.vector(), out.cab_rates,
+                                                              attitude_limit_);
+    rates = clip_change(rates, output_.cab_rates, h_ * attitude_accel_limit_);
+    out.cab_sensed.omega += F_rates(trig_c) * (rates - out.cab_rates);
+    out.cab_rates = rates;
     fill_u(s, C_A, out);
 
     // Integration over h with the washout signals held (as GINTR holds YC), except that
@@ -259,9 +290,14 @@ class Stepper {
         out.cab_accel + stiffness.cwiseProduct(x.position) + damping.cwiseProduct(x.velocity);
     const Scalar half_h = h_ / Scalar(2);
     for (int i = 0; i < 3; ++i) {
-      const Scalar v1 = (x.velocity[i] * (Scalar(1) - h_ * half_h * stiffness[i]) +
-                         h_ * (forcing[i] - stiffness[i] * x.position[i])) /
-                        (Scalar(1) + h_ * damping[i] + h_ * half_h * stiffness[i]);
+      Scalar v1 = (x.velocity[i] * (Scalar(1) - h_ * half_h * stiffness[i]) +
+                   h_ * (forcing[i] - stiffness[i] * x.position[i])) /
+                  (Scalar(1) + h_ * damping[i] + h_ * half_h * stiffness[i]);
+      if (accel_limit_ > Scalar(0)) {
+        // The realised acceleration (v1 − v)/h within ±LawLimits::accel (law_limits.hpp).
+        const Scalar dv = h_ * accel_limit_;
+        v1 = std::min(std::max(v1, x.velocity[i] - dv), x.velocity[i] + dv);
+      }
       out.cab.position[i] = x.position[i] + half_h * (x.velocity[i] + v1);
       out.cab.velocity[i] = v1;
     }
@@ -325,6 +361,8 @@ class Stepper {
   PvCoefficients<Scalar> pv_coeff_;
   Scalar g_, h_, k_, K_beta_, K_omega_, damping_, beta_floor_sq_, omega_floor_sq_, return_time_,
       return_rate_, tilt_rate_max_, leak_factor_;
+  // The γ-gain bound's fraction and the leak and return rates' sum and product (item 25).
+  Scalar tilt_gain_fraction_, attitude_limit_, accel_limit_, attitude_accel_limit_, e1_, e0_;
   Vector3<Scalar> gamma_before_ = Vector3<Scalar>::Zero();  // γ before the last step
   Output output_{};
   bool initialized_ = false;

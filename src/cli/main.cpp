@@ -82,7 +82,7 @@ struct ClassicalOptions {
   void add_to(CLI::App& app) {
     app.add_option("--classical-scale", scale, "classical: specific-force scale (default 0.6)");
     app.add_option("--classical-force-limit", force_limit, "classical: specific-force limit, ft/s^2 (16.1)");
-    app.add_option("--classical-hp-omega", hp_omega, "classical: translational high-pass omega_n, rad/s (1)");
+    app.add_option("--classical-hp-omega", hp_omega, "classical: translational high-pass omega_n, rad/s (1.3)");
     app.add_option("--classical-hp-zeta", hp_zeta, "classical: its damping ratio (1)");
     app.add_option("--classical-hp-break", hp_break, "classical: its first-order break, rad/s (0.1)");
     app.add_option("--classical-tilt-omega", tilt_omega, "classical: tilt low-pass omega, rad/s (1)");
@@ -114,8 +114,9 @@ struct ParameterOptions {
   std::string preset;
   std::optional<double> T, eps, k, K_beta, K_omega, beta_max_sq, g, h;
   std::vector<double> d;
-  std::optional<double> beta_floor_sq, omega_floor_sq, attitude_return, gamma_leak, tilt_rate_max;
-  std::string heading = "none";
+  std::optional<double> beta_floor_sq, omega_floor_sq, attitude_return, gamma_leak, tilt_rate_max,
+      tilt_gain_fraction, attitude_limit, accel_limit, attitude_accel_limit, trim_return_frequency;
+  std::string heading;  // empty: the preset's (none without a preset)
   std::string yaw_washout;
   std::string mode = "corrected";
   std::string machine;
@@ -129,7 +130,7 @@ struct ParameterOptions {
   void add_to(CLI::App& app) {
     add_machine_option(app, machine);
     add_format_option(app, format);
-    app.add_option("--preset", preset, "a row of Tables 3.2-3.4, e.g. tracking-case2-T40")
+    app.add_option("--preset", preset, "a row of Tables 3.2-3.4, e.g. tracking-case2-T40, or a stabilised one, e.g. tracking-case2-stable (washout presets)")
         ->check([](const std::string& name) {
           return washout::find_preset(name) ? std::string() : "unknown preset '" + name + "'";
         });
@@ -148,6 +149,9 @@ struct ParameterOptions {
                    "floor on |beta_A|^2 in the laws (default 0: the report's)");
     app.add_option("--omega-floor-sq", omega_floor_sq,
                    "floor on |omega_A|^2 in the laws (default 0)");
+    app.add_option("--trim-return", trim_return_frequency,
+                   "natural frequency rad/s of the translational return at trim, which sets a "
+                   "floor on |beta_A|^2 (default 0: off)");
     app.add_option("--heading", heading,
                    "none (the host's axes), initial (the first heading is north) or washout "
                    "(the heading reference follows the aircraft's: yaw washes out)")
@@ -161,6 +165,16 @@ struct ParameterOptions {
                    "time constant s of a leak on the adjoint gamma, e.g. T (default 0: off)");
     app.add_option("--tilt-rate-max", tilt_rate_max,
                    "bound on the residual-tilt rate, deg/s (default 0: free)");
+    app.add_option("--tilt-gain-fraction", tilt_gain_fraction,
+                   "bound on the gamma loop's gain, a fraction of its stability limit, e.g. 0.5 "
+                   "(default 0: free)");
+    app.add_option("--attitude-limit", attitude_limit,
+                   "soft limit on the cab's gimbal angles, deg: the law slows the cab short of it "
+                   "(default 0: free)");
+    app.add_option("--accel-limit", accel_limit,
+                   "bound on the cab's acceleration per axis, ft/s^2 (default 0: free)");
+    app.add_option("--attitude-accel-limit", attitude_accel_limit,
+                   "bound on the gimbals' angular acceleration, deg/s^2 (default 0: free)");
   }
 
   // The yaw-washout break frequency in rad/s ("0.2", "0.2rad/s" or "0.03Hz").
@@ -213,12 +227,19 @@ struct ParameterOptions {
     if (g) p.g = *g;
     if (beta_floor_sq) p.beta_floor_sq = *beta_floor_sq;
     if (omega_floor_sq) p.omega_floor_sq = *omega_floor_sq;
+    if (trim_return_frequency) p.trim_return_frequency = *trim_return_frequency;
     if (attitude_return) p.attitude_return_time = *attitude_return;
     if (gamma_leak) p.gamma_leak_time = *gamma_leak;
     if (tilt_rate_max) p.tilt_rate_max = *tilt_rate_max * M_PI / 180.0;
-    p.heading_reference = heading == "initial"   ? washout::HeadingReference::kInitial
-                          : heading == "washout" ? washout::HeadingReference::kWashout
-                                                 : washout::HeadingReference::kNone;
+    if (tilt_gain_fraction) p.tilt_gain_fraction = *tilt_gain_fraction;
+    if (attitude_limit) p.limits.attitude = *attitude_limit * M_PI / 180.0;
+    if (accel_limit) p.limits.accel = *accel_limit;
+    if (attitude_accel_limit) p.limits.attitude_accel = *attitude_accel_limit * M_PI / 180.0;
+    if (!heading.empty()) {
+      p.heading_reference = heading == "initial"   ? washout::HeadingReference::kInitial
+                            : heading == "washout" ? washout::HeadingReference::kWashout
+                                                   : washout::HeadingReference::kNone;
+    }
     p.yaw_washout = yaw_washout_rad_s();
     p.h = step;
     p.mode = mode == "listing" ? washout::Mode::kListing : washout::Mode::kCorrected;
@@ -286,6 +307,10 @@ int cmd_replay(const std::string& input, const std::string& output, const Parame
     c.g = index.g;
     c.heading_reference = index.heading_reference;
     c.yaw_washout = index.yaw_washout;
+    // The law-limit options act on either algorithm; unset ones keep the classical's.
+    if (po.attitude_limit) c.limits.attitude = index.limits.attitude;
+    if (po.accel_limit) c.limits.accel = index.limits.accel;
+    if (po.attitude_accel_limit) c.limits.attitude_accel = index.limits.attitude_accel;
     classical.apply(c);
     washout::io::AtomicFile out(output);
     const auto s =
@@ -494,11 +519,16 @@ int cmd_machines(const std::string& write_dir) {
 int cmd_presets() {
   std::printf("%-22s %-6s %8s %12s %10s %6s %6s %8s %5s %5s %5s\n", "name", "fig", "T", "eps", "k",
               "K_b", "K_w", "bmax^2", "d_x", "d_y", "d_z");
-  for (const Preset& p : washout::kPresets) {
+  auto row = [](const Preset& p) {
     std::printf("%-22s %-6s %8g %12g %10g %6g %6g %8g %5g %5g %5g\n", p.name().c_str(),
                 std::string(p.figure).c_str(), p.T, p.eps, p.k, p.K_beta, p.K_omega, p.beta_max_sq,
                 p.d_x, p.d_y, p.d_z);
-  }
+  };
+  for (const Preset& p : washout::kPresets) row(p);
+  std::printf(
+      "stabilised (the row of fig with eps refitted, the yaw washout and the options of "
+      "docs/errata.md items 23-26):\n");
+  for (const Preset& p : washout::kStablePresets) row(p);
   return 0;
 }
 
