@@ -40,7 +40,8 @@ int main(int argc, char** argv) {
   auto fastest = [](const washout::Parameters& q, double beta_sq, double omega_sq, int axis,
                     washout::Mode m) {
     double r = -1e300;
-    for (const auto& s : washout::tilt_loop_roots(q, beta_sq, omega_sq, axis, m)) r = std::max(r, s.real());
+    for (const auto& s : washout::tilt_loop_roots(q, beta_sq, omega_sq, axis, m))
+      r = std::max(r, s.real());
     return r;
   };
   washout::Parameters leak = p, leak_return = p;
@@ -54,14 +55,16 @@ int main(int argc, char** argv) {
     std::printf(
         "%8.1f %10.4g %10.4g %8.4f %12.4g %12.4g | corrected %+.4f, listing %+.4f; leak T %+.4f, "
         "leak T + return 4 s %+.4f\n",
-        bA, c.A1.x(), c.A2.x(), 1.0 - c.A3.x(), std::abs(washout::translational_response(c, 0, 0.1)),
+        bA, c.A1.x(), c.A2.x(), 1.0 - c.A3.x(),
+        std::abs(washout::translational_response(c, 0, 0.1)),
         std::abs(washout::translational_response(c, 0, 1.0)), corrected, listing,
         fastest(leak, bA * bA, omega_A * omega_A, 0, washout::Mode::kCorrected),
         fastest(leak_return, bA * bA, omega_A * omega_A, 0, washout::Mode::kCorrected));
   }
   // Census: every preset, |β_A|² in {0.01, 1, 9, 100, 900}, |ω_A|² in {1e-4, 0.01, 0.04, 0.25, 1},
   // both horizontal axes; how many points have a root with Re(s) >= 0.
-  std::printf("tilt-loop census over the %zu presets (corrected mode):\n", washout::kPresets.size());
+  std::printf("tilt-loop census over the %zu presets (corrected mode):\n",
+              washout::kPresets.size());
   // How many points of the grid have a root with Re(s) >= 0, for parameter sets `sets`.
   auto census = [&](const std::vector<washout::Parameters>& sets) {
     int unstable = 0, total = 0;
@@ -81,11 +84,10 @@ int main(int argc, char** argv) {
     const char* label;
     double leak_T, return_s, gain_fraction;
   };
-  for (const Option& o : {Option{"leak off, return off", 0, 0, 0},
-                          Option{"leak tau = T, return off", 1, 0, 0},
-                          Option{"leak tau = T, return 4 s", 1, 4, 0},
-                          Option{"leak tau = T, return 2 s", 1, 2, 0},
-                          Option{"leak tau = T, return 4 s, gamma gain <= 1/2 of its limit", 1, 4, 0.5}}) {
+  for (const Option& o :
+       {Option{"leak off, return off", 0, 0, 0}, Option{"leak tau = T, return off", 1, 0, 0},
+        Option{"leak tau = T, return 4 s", 1, 4, 0}, Option{"leak tau = T, return 2 s", 1, 2, 0},
+        Option{"leak tau = T, return 4 s, gamma gain <= 1/2 of its limit", 1, 4, 0.5}}) {
     std::vector<washout::Parameters> sets;
     for (const washout::Preset& pr : washout::kPresets) {
       washout::Parameters q = pr.parameters();

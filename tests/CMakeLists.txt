@@ -118,6 +118,11 @@ washout_cli_test(ReportOnMachine CMD ${cli} report --only landing-case1-T10 --ou
 washout_cli_test(HeadingWashout CMD ${cli} replay ${data}/jsbsim/holding.replay.csv -o ${cli_dir}/hold.csv
                  --preset landing-case1-T10 --heading washout --yaw-washout 0.032Hz --attitude-return 4
                  --machine report-gantry REGEX "79202 rows")
+# A stabilised preset on a real flight: listed, and the limit stage never acts.
+washout_cli_test(StablePresetsListed CMD ${cli} presets REGEX "pullup-case2-stable +3-29")
+washout_cli_test(StablePresetOnRealTurn CMD ${cli} replay ${data}/jsbsim/steep-turn.jsbsim.csv
+                 --format jsbsim --preset tracking-case2-stable --machine report-gantry -o ${cli_dir}/stable.csv
+                 REGEX "the limit stage acted on 0 of 15122 rows")
 washout_cli_test(ClassicalNeedsNoQuasiOptimumParameter CMD ${cli} replay ${data}/landing.csv -o ${cli_dir}/cl.csv
                  --algorithm classical --heading washout --machine hexapod-generic REGEX "false cues")
 washout_cli_test(YawWashoutUnit EXPECT_FAIL CMD ${cli} replay ${data}/landing.csv -o ${cli_dir}/no.csv --preset landing-case1-T10

@@ -51,7 +51,7 @@ TEST(Classical, SustainedForceBecomesRateLimitedTiltAndTheCabComesToRest) {
 // A roll-rate onset is followed at the rotational scale, then washed out.
 TEST(Classical, RollRateOnsetIsScaledThenWashedOut) {
   ClassicalParameters p;
-  p.limits = {};                // the filter's shaping alone; its own limits are tested apart,
+  p.limits = {};                 // the filter's shaping alone; its own limits are tested apart,
   p.attitude_return_rate = 1e9;  // with its high-pass's return unclipped
   ClassicalStepper s(p);
   ASSERT_EQ(s.initialize(level(Vector3d::Zero())), Status::kOk);

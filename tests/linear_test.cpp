@@ -219,8 +219,8 @@ TEST(Linear, StabilisedTiltLoopIsStableForEveryPreset) {
     for (double beta_sq : {0.01, 1.0, 9.0, 100.0, 900.0}) {
       for (double omega_sq : {1e-4, 0.01, 0.04, 0.25, 1.0}) {
         for (int axis : {0, 1}) {
-          worst = std::max(worst, max_real(tilt_loop_roots(p, beta_sq, omega_sq, axis,
-                                                           Mode::kCorrected)));
+          worst = std::max(worst,
+                           max_real(tilt_loop_roots(p, beta_sq, omega_sq, axis, Mode::kCorrected)));
         }
       }
     }

@@ -81,14 +81,17 @@ void check(const Record& r, const Machine& m, double h, const std::string& what)
 
 class PipelineOnMachine : public ::testing::TestWithParam<Machine> {};
 
-// Every preset and the classical washout, on every recorded and synthetic flight.
+// Every preset (the report's 26 and the 10 stabilised) and the classical washout, on
+// every recorded and synthetic flight.
 TEST_P(PipelineOnMachine, EveryLawOnEveryFlightStaysInsideFromNeutral) {
   const Machine m = GetParam();
   std::vector<Flight> flights = recorded_flights();
   for (Flight& f : torture_flights()) flights.push_back(std::move(f));
   long rows = 0, limited = 0;
   for (const Flight& f : flights) {
-    for (const Preset& preset : kPresets) {
+    std::vector<Preset> laws(kPresets.begin(), kPresets.end());
+    laws.insert(laws.end(), kStablePresets.begin(), kStablePresets.end());
+    for (const Preset& preset : laws) {
       const Record r = drive(Stepperd(preset.parameters(f.h)), m, f.samples);
       check(r, m, f.h, f.name + " " + preset.name());
       rows += r.rows;

@@ -87,16 +87,14 @@ TEST(Presets, StableEpsIsTheReportsOrTheFit) {
     const std::string name = p.name();
     EXPECT_TRUE(find_preset(name).has_value()) << name;
     EXPECT_EQ(name, std::string(p.task) + "-case" + std::to_string(p.case_no) + "-stable");
-    const auto base = std::find_if(kPresets.begin(), kPresets.end(), [&](const Preset& r) {
-      return r.figure == p.figure;
-    });
+    const auto base = std::find_if(kPresets.begin(), kPresets.end(),
+                                   [&](const Preset& r) { return r.figure == p.figure; });
     ASSERT_NE(base, kPresets.end()) << name;
     EXPECT_EQ(base->task, p.task);
     EXPECT_EQ(base->case_no, p.case_no);
     EXPECT_GE(p.eps, base->eps) << name;
-    const auto frames =
-        replay::load_frames(std::string(WASHOUT_DATA_DIR) + "/" + std::string(p.task) + ".csv",
-                            std::nullopt, nullptr);
+    const auto frames = replay::load_frames(
+        std::string(WASHOUT_DATA_DIR) + "/" + std::string(p.task) + ".csv", std::nullopt, nullptr);
     Parameters q = p.parameters();
     EXPECT_LE(replay::replay(frames, q).peak_excursion(), 6.0) << name;
     if (p.eps > base->eps) {

@@ -53,7 +53,9 @@ Flown fly(Law law, const Flight& f, double settle_from = 1e300) {
   return r;
 }
 
-Stepperd stable_law(const Preset& p, double h) { return Stepperd(p.parameters(h)); }
+Stepperd stable_law(const Preset& p, double h) {
+  return Stepperd(p.parameters(h));
+}
 
 ClassicalStepper classical_law(double h) {
   ClassicalParameters c;
@@ -72,8 +74,8 @@ TEST(WashoutFit, EveryStablePresetAndTheClassicalStayInsideOnEveryFlight) {
       const double fraction = static_cast<double>(r.limited) / static_cast<double>(r.rows);
       EXPECT_LT(fraction, 0.05) << p.name() << " on " << f.name << ": " << r.limited << " of "
                                 << r.rows;
-      EXPECT_GT(r.peak_position + 10 * r.peak_angle, 0.3) << p.name() << " on " << f.name
-                                                           << ": the cab hardly moves";
+      EXPECT_GT(r.peak_position + 10 * r.peak_angle, 0.3)
+          << p.name() << " on " << f.name << ": the cab hardly moves";
     }
     const Flown r = fly(classical_law(f.h), f);
     EXPECT_LT(static_cast<double>(r.limited) / static_cast<double>(r.rows), 0.05)
@@ -82,7 +84,8 @@ TEST(WashoutFit, EveryStablePresetAndTheClassicalStayInsideOnEveryFlight) {
 }
 
 void expect_home(const Flown& r, const std::string& what) {
-  EXPECT_LT(r.end.position.cwiseAbs().maxCoeff(), 1.0) << what << ": " << r.end.position.transpose();
+  EXPECT_LT(r.end.position.cwiseAbs().maxCoeff(), 1.0)
+      << what << ": " << r.end.position.transpose();
   EXPECT_LT(r.end.attitude.vector().cwiseAbs().maxCoeff(), 1.0 * kDeg)
       << what << ": " << r.end.attitude.vector().transpose() / kDeg << " deg";
   EXPECT_LE(r.tilt_rate_after, 3.0 * kDeg) << what << ": " << r.tilt_rate_after / kDeg << " deg/s";

@@ -40,7 +40,7 @@ struct ClassicalParameters {
   double h = 0.05;                              ///< step, s
   double gimbal_damping = 0.01;                 ///< as Parameters::gimbal_damping
   HeadingReference heading_reference = HeadingReference::kNone;  ///< as Parameters'
-  double yaw_washout = kDefaultYawWashout;                        ///< rad/s, as Parameters'
+  double yaw_washout = kDefaultYawWashout;                       ///< rad/s, as Parameters'
   /// The rotational channel's return to neutral: its first-order high-pass, written as
   /// λ̇ = scale·ω − ω_b λ, has the return term −ω_b λ clipped to ±attitude_return_rate,
   /// so that the cab comes home below the perception threshold (docs/errata.md item 26).
@@ -228,10 +228,10 @@ class ClassicalStepper {
     // The filter's own trajectory, and the cab's: the same while the bound is idle.
     const Vector3d accel_free = hp1_(hp2_(accel_demand));
     const double wr = p_.recovery_omega;
-    const Vector3d accel = clip_change(
-        Vector3d(accel_free + wr * wr * (position_free_ - x.position) +
-                 2 * wr * (velocity_free_ - x.velocity)),
-        Vector3d::Zero().eval(), p_.limits.accel);
+    const Vector3d accel =
+        clip_change(Vector3d(accel_free + wr * wr * (position_free_ - x.position) +
+                             2 * wr * (velocity_free_ - x.velocity)),
+                    Vector3d::Zero().eval(), p_.limits.accel);
     position_free_ += h * velocity_free_ + 0.5 * h * h * accel_free;
     velocity_free_ += h * accel_free;
     out.cab_accel = accel;
@@ -266,11 +266,11 @@ class ClassicalStepper {
 
   ClassicalParameters p_;
   detail::Biquad3 hp2_, hp1_, lp_;
-  Vector3d tilt_ = Vector3d::Zero();         ///< (φ, θ, 0) of tilt coordination
-  Vector3d attitude_hp_ = Vector3d::Zero();  ///< gimbal angles of the rotational channel
+  Vector3d tilt_ = Vector3d::Zero();           ///< (φ, θ, 0) of tilt coordination
+  Vector3d attitude_hp_ = Vector3d::Zero();    ///< gimbal angles of the rotational channel
   Vector3d position_free_ = Vector3d::Zero();  ///< the filter's unbounded trajectory, ft
   Vector3d velocity_free_ = Vector3d::Zero();  ///< and its velocity, ft/s
-  HeadingFilter<double> heading_;            ///< the reference heading
+  HeadingFilter<double> heading_;              ///< the reference heading
   Output out_{};
   bool initialized_ = false;
 };

@@ -62,7 +62,7 @@ struct LinearCoefficients {
                                                                          int axis, Mode mode) {
   const PvCoefficients<double> pv(p);
   const double P0 = pv.position[axis], P1 = pv.velocity[axis];  // ε T²/(2d²), ε T³/(3d²)
-  const double b = std::max(beta_A_sq, p.effective_beta_floor_sq());      // c = b ε/d²
+  const double b = std::max(beta_A_sq, p.effective_beta_floor_sq());  // c = b ε/d²
   const double sigma = mode == Mode::kCorrected ? 1.0 : -1.0;
   // x = g²G with G = ω_A²/k, the gain on γ in ω_c: g κ = x ε/d².
   double x = p.g * p.g * std::max(omega_A_sq, p.omega_floor_sq) / p.k;

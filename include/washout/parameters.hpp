@@ -41,7 +41,9 @@ enum class HeadingReference {
 };
 
 [[nodiscard]] inline std::string_view to_string(HeadingReference h) {
-  return h == HeadingReference::kNone ? "none" : h == HeadingReference::kInitial ? "initial" : "washout";
+  return h == HeadingReference::kNone      ? "none"
+         : h == HeadingReference::kInitial ? "initial"
+                                           : "washout";
 }
 
 /// The default yaw-washout break frequency, rad/s: a time constant of 5 s, so that a turn's
@@ -86,8 +88,8 @@ struct Parameters {
   /// the gimbal rates gain −λ_c/τ, each clipped to ±attitude_return_rate, so that once the
   /// aircraft is steady the cab rotates home below the perception threshold.  τ = 0, the
   /// default, is the report's law.
-  double attitude_return_time = 0.0;                      ///< τ, s
-  double attitude_return_rate = 2.0 * M_PI / 180.0;       ///< rad/s
+  double attitude_return_time = 0.0;                 ///< τ, s
+  double attitude_return_rate = 2.0 * M_PI / 180.0;  ///< rad/s
   /// A leak on the adjoint γ (corrected mode; docs/errata.md item 24): γ̇ − γ/τ_γ, so
   /// that γ forgets what is older than about a horizon; τ_γ = T is the horizon-consistent
   /// choice.  0, the default, is the report's law.

@@ -120,16 +120,16 @@ inline constexpr std::array<Preset, 26> kPresets{{
 /// `washout replay data/tracking.csv --preset tracking-case3-stable --fit-eps 6`; test
 /// `Presets.StableEpsIsTheReportsOrTheFit`; docs/errata.md item 26).
 inline constexpr std::array<Preset, 10> kStablePresets{{
-    stable_preset(kPresets[2], 2.3),      // tracking-case1-stable (row of Fig. 3-6)
-    stable_preset(kPresets[5], 1.8),      // tracking-case2-stable (Fig. 3-9)
-    stable_preset(kPresets[8], 7.37),     // tracking-case3-stable (Fig. 3-12)
-    stable_preset(kPresets[11], 7.25),    // tracking-case4-stable (Fig. 3-15)
-    stable_preset(kPresets[14], 5.2),     // landing-case1-stable (Fig. 3-18)
-    stable_preset(kPresets[17], 5.2),     // landing-case2-stable (Fig. 3-21)
-    stable_preset(kPresets[20], 11.0),    // landing-case3-stable (Fig. 3-24)
-    stable_preset(kPresets[23], 11.0),    // landing-case4-stable (Fig. 3-27)
-    stable_preset(kPresets[24], 0.028),   // pullup-case1-stable (Fig. 3-28)
-    stable_preset(kPresets[25], 0.028),   // pullup-case2-stable (Fig. 3-29)
+    stable_preset(kPresets[2], 2.3),     // tracking-case1-stable (row of Fig. 3-6)
+    stable_preset(kPresets[5], 1.8),     // tracking-case2-stable (Fig. 3-9)
+    stable_preset(kPresets[8], 7.37),    // tracking-case3-stable (Fig. 3-12)
+    stable_preset(kPresets[11], 7.25),   // tracking-case4-stable (Fig. 3-15)
+    stable_preset(kPresets[14], 5.2),    // landing-case1-stable (Fig. 3-18)
+    stable_preset(kPresets[17], 5.2),    // landing-case2-stable (Fig. 3-21)
+    stable_preset(kPresets[20], 11.0),   // landing-case3-stable (Fig. 3-24)
+    stable_preset(kPresets[23], 11.0),   // landing-case4-stable (Fig. 3-27)
+    stable_preset(kPresets[24], 0.028),  // pullup-case1-stable (Fig. 3-28)
+    stable_preset(kPresets[25], 0.028),  // pullup-case2-stable (Fig. 3-29)
 }};
 
 /// The preset of that name (e.g. "landing-case4-T2" or "landing-case4-stable"), if any.

@@ -12,15 +12,15 @@
 
 #include <cmath>
 #include <stdexcept>
-#include <utility>
 #include <string_view>
+#include <utility>
 
 #include "washout/frames.hpp"
 #include "washout/heading.hpp"
-#include "washout/sample.hpp"
 #include "washout/law_limits.hpp"
 #include "washout/laws.hpp"
 #include "washout/parameters.hpp"
+#include "washout/sample.hpp"
 #include "washout/sensed.hpp"
 
 namespace washout {
@@ -252,9 +252,9 @@ class Stepper {
         // Roll (body x) tilts the y channel, pitch (body y) the x channel.
         const Scalar b = tw.factor * tw.gain;
         for (const auto& [body, axis] : {std::pair{0, 1}, std::pair{1, 0}}) {
-          const Scalar G_max = tilt_gain_fraction_ / (g_ * g_) *
-                               tilt_loop_gain_limit(b, pv_coeff_.position[axis],
-                                                    pv_coeff_.velocity[axis], e1_, e0_);
+          const Scalar G_max =
+              tilt_gain_fraction_ / (g_ * g_) *
+              tilt_loop_gain_limit(b, pv_coeff_.position[axis], pv_coeff_.velocity[axis], e1_, e0_);
           if (G > G_max) bounded[body] *= G_max / G;
         }
       }
@@ -268,13 +268,14 @@ class Stepper {
     out.cab_rates = gimbal_rates(trig_c, rw.omega_c, damping_);  // eq. (2.101)
     if (return_time_ > Scalar(0)) {
       // The attitude's return to neutral (errata item 23), sensed as F·λ̇ like the rest.
-      const Vector3<Scalar> home = return_to_neutral(x.attitude.vector(), return_time_, return_rate_);
+      const Vector3<Scalar> home =
+          return_to_neutral(x.attitude.vector(), return_time_, return_rate_);
       out.cab_rates += home;
       out.cab_sensed.omega += F_rates(trig_c) * home;
     }
     // The law's own limits on the attitude and its rates' change (law_limits.hpp).
-    Vector3<Scalar> rates = out.cab_rates + soft_attitude_cut(x.attitude.vector(), out.cab_rates,
-                                                              attitude_limit_);
+    Vector3<Scalar> rates =
+        out.cab_rates + soft_attitude_cut(x.attitude.vector(), out.cab_rates, attitude_limit_);
     rates = clip_change(rates, output_.cab_rates, h_ * attitude_accel_limit_);
     out.cab_sensed.omega += F_rates(trig_c) * (rates - out.cab_rates);
     out.cab_rates = rates;
@@ -366,8 +367,8 @@ class Stepper {
   Vector3<Scalar> gamma_before_ = Vector3<Scalar>::Zero();  // γ before the last step
   Output output_{};
   bool initialized_ = false;
-  HeadingFilter<Scalar> heading_;                        // the reference heading
-  bool listing_first_ = true;                            // GINTR's IFRST = 0
+  HeadingFilter<Scalar> heading_;  // the reference heading
+  bool listing_first_ = true;      // GINTR's IFRST = 0
   Vector3<Scalar> listing_prev_accel_ = Vector3<Scalar>::Zero();
 };
 

@@ -62,8 +62,8 @@ void print_limited(const washout::replay::Summary& s) {
   if (s.machine.empty()) {
     std::printf("no machine: the law's command, unlimited\n");
   } else {
-    std::printf("machine %s: the limit stage acted on %zu of %zu rows (%.2f %%)\n", s.machine.c_str(),
-                s.limited_rows, s.rows, 100.0 * s.limited_fraction());
+    std::printf("machine %s: the limit stage acted on %zu of %zu rows (%.2f %%)\n",
+                s.machine.c_str(), s.limited_rows, s.rows, 100.0 * s.limited_fraction());
   }
 }
 
@@ -81,13 +81,18 @@ struct ClassicalOptions {
 
   void add_to(CLI::App& app) {
     app.add_option("--classical-scale", scale, "classical: specific-force scale (default 0.6)");
-    app.add_option("--classical-force-limit", force_limit, "classical: specific-force limit, ft/s^2 (16.1)");
-    app.add_option("--classical-hp-omega", hp_omega, "classical: translational high-pass omega_n, rad/s (1.3)");
+    app.add_option("--classical-force-limit", force_limit,
+                   "classical: specific-force limit, ft/s^2 (16.1)");
+    app.add_option("--classical-hp-omega", hp_omega,
+                   "classical: translational high-pass omega_n, rad/s (1.3)");
     app.add_option("--classical-hp-zeta", hp_zeta, "classical: its damping ratio (1)");
-    app.add_option("--classical-hp-break", hp_break, "classical: its first-order break, rad/s (0.1)");
-    app.add_option("--classical-tilt-omega", tilt_omega, "classical: tilt low-pass omega, rad/s (1)");
+    app.add_option("--classical-hp-break", hp_break,
+                   "classical: its first-order break, rad/s (0.1)");
+    app.add_option("--classical-tilt-omega", tilt_omega,
+                   "classical: tilt low-pass omega, rad/s (1)");
     app.add_option("--classical-tilt-rate", tilt_rate_deg, "classical: tilt-rate limit, deg/s (3)");
-    app.add_option("--classical-rotation-scale", rotation_scale, "classical: angular-rate scale (0.8)");
+    app.add_option("--classical-rotation-scale", rotation_scale,
+                   "classical: angular-rate scale (0.8)");
     app.add_option("--classical-rotation-break", rotation_break,
                    "classical: rotational high-pass break, rad/s (0.3)");
   }
@@ -130,7 +135,9 @@ struct ParameterOptions {
   void add_to(CLI::App& app) {
     add_machine_option(app, machine);
     add_format_option(app, format);
-    app.add_option("--preset", preset, "a row of Tables 3.2-3.4, e.g. tracking-case2-T40, or a stabilised one, e.g. tracking-case2-stable (washout presets)")
+    app.add_option("--preset", preset,
+                   "a row of Tables 3.2-3.4, e.g. tracking-case2-T40, or a stabilised one, e.g. "
+                   "tracking-case2-stable (washout presets)")
         ->check([](const std::string& name) {
           return washout::find_preset(name) ? std::string() : "unknown preset '" + name + "'";
         });
@@ -156,8 +163,9 @@ struct ParameterOptions {
                    "none (the host's axes), initial (the first heading is north) or washout "
                    "(the heading reference follows the aircraft's: yaw washes out)")
         ->check(CLI::IsMember({"none", "initial", "washout"}));
-    app.add_option("--yaw-washout", yaw_washout,
-                   "break frequency of --heading washout: rad/s, or with a suffix Hz (default 0.2 rad/s)");
+    app.add_option(
+        "--yaw-washout", yaw_washout,
+        "break frequency of --heading washout: rad/s, or with a suffix Hz (default 0.2 rad/s)");
     app.add_option("--attitude-return", attitude_return,
                    "time constant s of the cab attitude's return to neutral, at most 2 deg/s "
                    "(default 0: off, the report's law)");
@@ -412,8 +420,7 @@ int cmd_compare(const std::string& out_dir, std::string data_dir, double limit, 
         task.c_str(), algo.c_str(), fitted.c_str(), f3(s.peak, 2).c_str(),
         f3(s.rms_beta, 3).c_str(), f3(s.peak_beta, 2).c_str(), f3(s.corr_beta, 3).c_str(),
         f3(s.rms_omega, 3, deg).c_str(), f3(s.corr_omega, 3).c_str(), s.S, s.false_beta.x(),
-        s.false_beta.y(), s.false_beta.z(), s.false_omega.x(), s.false_omega.y(),
-        s.false_omega.z(),
+        s.false_beta.y(), s.false_beta.z(), s.false_omega.x(), s.false_omega.y(), s.false_omega.z(),
         s.machine.empty() ? "no machine" : (std::to_string(s.limited_rows) + " rows").c_str());
     md << b;
     std::fprintf(stderr, "%-8s %-24s %s\n", task.c_str(), algo.c_str(), fitted.c_str());
@@ -485,7 +492,8 @@ int cmd_convert(const std::string& input, const std::string& output, const std::
   }
   out.commit();
   if (reader.standard_gravity_assumed())
-    std::fprintf(stderr, "washout: %s has no gravity column: used the standard 32.174 ft/s^2\n", input.c_str());
+    std::fprintf(stderr, "washout: %s has no gravity column: used the standard 32.174 ft/s^2\n",
+                 input.c_str());
   std::printf("wrote %s (%zu rows)\n", output.c_str(), rows);
   return 0;
 }
@@ -667,9 +675,25 @@ int cmd_sweep(const std::vector<std::string>& inputs, const std::string& output,
     const Parameters& p = jobs[j].p;
     const auto& r = results[j];
     os << jobs[j].set << ',' << inputs[jobs[j].trajectory];
-    for (double v : {p.T, p.eps, p.k, p.K_beta, p.K_omega, p.beta_max_sq, p.d_x, p.d_y, p.d_z,
-                     r.peak.x(), r.peak.y(), r.peak.z(), r.rms_beta.x(), r.rms_beta.y(),
-                     r.rms_beta.z(), r.rms_omega.x(), r.rms_omega.y(), r.rms_omega.z(), r.S,
+    for (double v : {p.T,
+                     p.eps,
+                     p.k,
+                     p.K_beta,
+                     p.K_omega,
+                     p.beta_max_sq,
+                     p.d_x,
+                     p.d_y,
+                     p.d_z,
+                     r.peak.x(),
+                     r.peak.y(),
+                     r.peak.z(),
+                     r.rms_beta.x(),
+                     r.rms_beta.y(),
+                     r.rms_beta.z(),
+                     r.rms_omega.x(),
+                     r.rms_omega.y(),
+                     r.rms_omega.z(),
+                     r.S,
                      r.limited_fraction()}) {
       os << ',' << washout::io::format_double(v);
     }
@@ -695,9 +719,10 @@ int cmd_report(const std::string& out_dir, std::string data_dir, double limit, b
     steps[task] = step;
   }
   std::ostringstream md, csv;
-  md << (machine ? "Machine: " + machine->name +
-                       " (the commands are faded in and limited; the ε fit is the law's, unlimited)."
-                 : std::string("No machine: the report's law, its commands unlimited."))
+  md << (machine
+             ? "Machine: " + machine->name +
+                   " (the commands are faded in and limited; the ε fit is the law's, unlimited)."
+             : std::string("No machine: the report's law, its commands unlimited."))
      << "\n\n| preset | fig | peak x, y, z (ft) | d (ft) | within ±" << limit
      << " ft | RMS β err x, y, z (ft/s²) | RMS ω err x, y, z (rad/s) | S | ε fitted to " << limit
      << " ft | peak x, y, z at fitted ε | RMS β err at fitted ε | limited |\n"
@@ -853,7 +878,8 @@ int main(int argc, char** argv) {
     if (replay->parsed()) {
       return cmd_replay(input, output, po, plot, fit_limit, summary_json, algorithm, classical);
     }
-    if (report->parsed()) return cmd_report(out_dir, data_dir, limit, !no_figures, only, report_machine);
+    if (report->parsed())
+      return cmd_report(out_dir, data_dir, limit, !no_figures, only, report_machine);
     if (machines->parsed()) return cmd_machines(machines_dir);
     if (convert->parsed()) return cmd_convert(convert_in, convert_out, convert_format);
     if (sweep->parsed()) return cmd_sweep(sweep_inputs, sweep_out, sweep_po, vary, threads);
