@@ -7,6 +7,7 @@ option(WASHOUT_BUILD_TESTS "Build the unit tests (needs the tools)" ${PROJECT_IS
 option(WASHOUT_BUILD_EXAMPLES "Build the examples" ${PROJECT_IS_TOP_LEVEL})
 option(WASHOUT_BUILD_BENCHMARKS "Build the benchmarks (Google Benchmark)" OFF)
 option(WASHOUT_BUILD_FUZZERS "Build the libFuzzer targets (clang)" OFF)
+option(WASHOUT_BUILD_C_API "Build the C interface washout::washout_c (shared) and washout_c_static" ON)
 option(WASHOUT_WARNINGS_AS_ERRORS "Treat warnings on the project's own targets as errors" OFF)
 
 if(NOT TARGET Eigen3::Eigen)
@@ -33,6 +34,10 @@ if(WASHOUT_BUILD_TOOLS OR WASHOUT_BUILD_TESTS OR WASHOUT_BUILD_EXAMPLES OR WASHO
   add_subdirectory(src)
 endif()
 
+if(WASHOUT_BUILD_C_API)
+  add_subdirectory(src/c)
+endif()
+
 if(WASHOUT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
@@ -52,10 +57,14 @@ endif()
 
 # Install: headers, targets, a config file and a version file.
 include(CMakePackageConfigHelpers)
-install(DIRECTORY include/washout DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
+install(DIRECTORY include/washout DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp"
+        PATTERN "*.h")
 install(FILES ${PROJECT_BINARY_DIR}/include/washout/version.hpp
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/washout)
 install(TARGETS washout EXPORT washoutTargets)
+if(WASHOUT_BUILD_C_API)
+  install(TARGETS washout_c washout_c_static EXPORT washoutTargets)
+endif()
 install(EXPORT washoutTargets NAMESPACE washout:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/washout)
 configure_package_config_file(cmake/washoutConfig.cmake.in
   ${PROJECT_BINARY_DIR}/washoutConfig.cmake

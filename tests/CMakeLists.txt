@@ -186,3 +186,11 @@ washout_add_data_test(hosts_test washout_replay)
 
 # Machine files (src/machine).
 washout_add_data_test(machine_file_test washout_machine_file)
+
+# The C interface's own tests (the hosts that get the CLI's numbers: examples/c_host).
+if(WASHOUT_BUILD_C_API)
+  add_executable(c_api_test c_api_test.cpp)
+  target_link_libraries(c_api_test PRIVATE washout::washout_c washout::washout GTest::gtest_main)
+  washout_add_warnings(c_api_test)
+  gtest_discover_tests(c_api_test DISCOVERY_TIMEOUT 60)
+endif()

@@ -1,0 +1,182 @@
+// The C interface (washout/washout.h) over the one pipeline: Pipeline<Stepperd> on the
+// named machine, with the preset's parameters as `washout replay` resolves them.
+// Nothing throws across it: every entry point catches and returns a status.
+
+#include "washout/washout.h"
+
+#include <cmath>
+#include <exception>
+#include <new>
+#include <string>
+
+#include "machine_file.hpp"
+#include "washout/hosts.hpp"
+#include "washout/pipeline.hpp"
+#include "washout/presets.hpp"
+
+struct washout_filter {
+  washout::Pipeline<washout::Stepperd> pipe;
+  double dt;
+};
+
+namespace {
+
+thread_local std::string last_error;
+
+int fail(int status, std::string message) {
+  last_error = std::move(message);
+  return status;
+}
+
+int from(washout::Status s) {
+  return static_cast<int>(s);  // the enum's order is washout.h's codes 0-6
+}
+
+// The replay's tolerance on a frame time (replay::kStepJitterTolerance, relative).
+constexpr double kFrameTimeTolerance = 1e-3;
+
+int sample_from(const washout_filter& f, const washout_input* in, washout::AircraftSampled& s) {
+  if (in == nullptr || in->struct_size < sizeof(washout_input)) return WASHOUT_INVALID_ARGUMENT;
+  if (in->dt != 0.0 && !(std::abs(in->dt - f.dt) <= kFrameTimeTolerance * f.dt)) {
+    return WASHOUT_FRAME_TIME;
+  }
+  s.attitude = {in->attitude[0], in->attitude[1], in->attitude[2]};
+  s.omega = washout::Vector3d(in->omega[0], in->omega[1], in->omega[2]);
+  const washout::Vector3d a(in->accel[0], in->accel[1], in->accel[2]);
+  switch (in->accel_kind) {
+    case WASHOUT_ACCEL_INERTIAL: s.accel = a; break;
+    case WASHOUT_ACCEL_SPECIFIC_FORCE:
+      s.accel = washout::hosts::inertial_from_specific_force(
+          s.attitude, a, in->gravity != 0.0 ? in->gravity : washout::hosts::kStandardGravity);
+      break;
+    default: return WASHOUT_INVALID_ARGUMENT;
+  }
+  return WASHOUT_OK;
+}
+
+void fill(const washout::Command& c, washout_output* out) {
+  for (int i = 0; i < 3; ++i) {
+    out->position[i] = c.head.position[i];
+    out->gimbal_angles[i] = c.head.attitude.vector()[i];
+    out->velocity[i] = c.velocity[i];
+    out->gimbal_rates[i] = c.gimbal_rates[i];
+  }
+  for (int i = 0; i < 6; ++i) out->legs[i] = c.actuators[i];
+  out->limited = c.limited;
+  out->state = static_cast<int>(c.state);
+}
+
+bool output_ok(const washout_output* out) {
+  return out != nullptr && out->struct_size >= sizeof(washout_output);
+}
+
+}  // namespace
+
+extern "C" {
+
+int washout_create(const washout_config* config, washout_filter** out) {
+  if (out == nullptr) return fail(WASHOUT_INVALID_ARGUMENT, "washout_create: out is NULL");
+  *out = nullptr;
+  if (config == nullptr || config->struct_size < sizeof(washout_config)) {
+    return fail(WASHOUT_INVALID_ARGUMENT, "washout_create: config is NULL or its struct_size too small");
+  }
+  if (config->preset == nullptr) return fail(WASHOUT_UNKNOWN_PRESET, "washout_create: no preset");
+  if (config->machine == nullptr) {
+    return fail(WASHOUT_UNKNOWN_MACHINE, "washout_create: no machine (a machine is required)");
+  }
+  if (!(std::isfinite(config->dt) && config->dt > 0)) {
+    return fail(WASHOUT_INVALID_ARGUMENT, "washout_create: dt must be finite and > 0");
+  }
+  const auto preset = washout::find_preset(config->preset);
+  if (!preset) {
+    return fail(WASHOUT_UNKNOWN_PRESET,
+                std::string("washout_create: unknown preset '") + config->preset + "'");
+  }
+  try {
+    washout::Parameters p = preset->parameters(config->dt);
+    switch (config->heading) {
+      case WASHOUT_HEADING_DEFAULT:
+      case WASHOUT_HEADING_WASHOUT: p.heading_reference = washout::HeadingReference::kWashout; break;
+      case WASHOUT_HEADING_NONE: p.heading_reference = washout::HeadingReference::kNone; break;
+      case WASHOUT_HEADING_INITIAL: p.heading_reference = washout::HeadingReference::kInitial; break;
+      default: return fail(WASHOUT_INVALID_ARGUMENT, "washout_create: unknown heading");
+    }
+    washout::Machine m;
+    try {
+      m = washout::machine_file::load(config->machine);
+    } catch (const std::exception& e) {
+      return fail(WASHOUT_UNKNOWN_MACHINE, e.what());
+    }
+    *out = new washout_filter{washout::Pipeline<washout::Stepperd>(washout::Stepperd(p), m),
+                              config->dt};
+    last_error.clear();
+    return WASHOUT_OK;
+  } catch (const std::bad_alloc&) {
+    return fail(WASHOUT_INTERNAL_ERROR, "washout_create: out of memory");
+  } catch (const std::exception& e) {
+    return fail(WASHOUT_INVALID_ARGUMENT, e.what());
+  }
+}
+
+int washout_engage(washout_filter* f, const washout_input* first) {
+  if (f == nullptr) return WASHOUT_INVALID_ARGUMENT;
+  washout::AircraftSampled s;
+  if (const int st = sample_from(*f, first, s); st != WASHOUT_OK) return st;
+  return from(f->pipe.engage(s));
+}
+
+int washout_step(washout_filter* f, const washout_input* in, washout_output* out) {
+  if (f == nullptr || !output_ok(out)) return WASHOUT_INVALID_ARGUMENT;
+  washout::AircraftSampled s;
+  if (const int st = sample_from(*f, in, s); st != WASHOUT_OK) return st;
+  const washout::Status st = f->pipe.step(s);
+  if (st == washout::Status::kOk) fill(f->pipe.command(), out);
+  return from(st);
+}
+
+int washout_idle(washout_filter* f, washout_output* out) {
+  if (f == nullptr || !output_ok(out)) return WASHOUT_INVALID_ARGUMENT;
+  const washout::Status st = f->pipe.idle();
+  if (st == washout::Status::kOk) fill(f->pipe.command(), out);
+  return from(st);
+}
+
+int washout_freeze(washout_filter* f) {
+  return f == nullptr ? WASHOUT_INVALID_ARGUMENT : from(f->pipe.freeze());
+}
+
+int washout_resume(washout_filter* f) {
+  return f == nullptr ? WASHOUT_INVALID_ARGUMENT : from(f->pipe.resume());
+}
+
+int washout_park(washout_filter* f) {
+  return f == nullptr ? WASHOUT_INVALID_ARGUMENT : from(f->pipe.park());
+}
+
+const char* washout_status_string(int status) {
+  switch (status) {
+    case WASHOUT_OK: return "ok";
+    case WASHOUT_NOT_INITIALIZED: return "step before engage";
+    case WASHOUT_NON_FINITE_SAMPLE: return "frame is not finite";
+    case WASHOUT_DIVISION_BY_ZERO: return "listing arithmetic divides by zero";
+    case WASHOUT_NON_FINITE_RESULT: return "result would not be finite";
+    case WASHOUT_NOT_ENGAGED: return "not engaged (parked)";
+    case WASHOUT_WRONG_STATE: return "not allowed in this machine state";
+    case WASHOUT_INVALID_ARGUMENT: return "invalid argument";
+    case WASHOUT_UNKNOWN_PRESET: return "unknown preset";
+    case WASHOUT_UNKNOWN_MACHINE: return "unknown machine";
+    case WASHOUT_FRAME_TIME: return "frame time differs from the configured dt";
+    case WASHOUT_INTERNAL_ERROR: return "internal error";
+    default: return "unknown status";
+  }
+}
+
+const char* washout_last_error(void) {
+  return last_error.c_str();
+}
+
+void washout_destroy(washout_filter* f) {
+  delete f;
+}
+
+}  // extern "C"
