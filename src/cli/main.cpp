@@ -114,23 +114,11 @@ struct ClassicalOptions {
   }
 };
 
-// The parameter options shared by replay (and later sweep); unset ones keep the preset's.
-struct ParameterOptions {
-  std::string preset;
-  std::optional<double> T, eps, k, K_beta, K_omega, beta_max_sq, g, h;
-  std::vector<double> d;
-  std::optional<double> beta_floor_sq, omega_floor_sq, attitude_return, gamma_leak, tilt_rate_max,
-      tilt_gain_fraction, attitude_limit, accel_limit, attitude_accel_limit, trim_return_frequency;
-  std::string heading;  // empty: the preset's (none without a preset)
-  std::string yaw_washout;
-  std::string mode = "corrected";
+// The parameter options of replay, compare and sweep (ParameterChoices, resolved in the
+// library), with --h and --machine; unset ones keep the preset's.
+struct ParameterOptions : washout::replay::ParameterChoices {
+  std::optional<double> h;
   std::string machine;
-  std::string format = "replay";
-
-  [[nodiscard]] washout::replay::InputFormat input_format() const {
-    return format == "jsbsim" ? washout::replay::InputFormat::kJsbsim
-                              : washout::replay::InputFormat::kReplay;
-  }
 
   void add_to(CLI::App& app) {
     add_machine_option(app, machine);
@@ -185,78 +173,13 @@ struct ParameterOptions {
                    "bound on the gimbals' angular acceleration, deg/s^2 (default 0: free)");
   }
 
-  // The yaw-washout break frequency in rad/s ("0.2", "0.2rad/s" or "0.03Hz").
-  double yaw_washout_rad_s() const {
-    if (yaw_washout.empty()) return washout::kDefaultYawWashout;
-    std::size_t used = 0;
-    double v = 0;
-    try {
-      v = std::stod(yaw_washout, &used);
-    } catch (const std::exception&) {
-      throw CLI::ValidationError("--yaw-washout", "cannot read '" + yaw_washout + "'");
-    }
-    const std::string unit = yaw_washout.substr(used);
-    if (unit == "Hz") return 2 * M_PI * v;
-    if (unit.empty() || unit == "rad/s") return v;
-    throw CLI::ValidationError("--yaw-washout", "unit '" + unit + "' is not Hz or rad/s");
-  }
-
-  // Throws CLI::ValidationError naming a missing option when there is no preset and the
-  // quasi-optimum's parameters are needed (`law_needed`; the classical washout only
-  // takes the index weights from them, and the defaults do).
+  // ParameterChoices::resolve, its errors as the CLI's (naming the option).
   Parameters resolve(double step, bool law_needed = true) const {
-    Parameters p;
-    if (!preset.empty()) {
-      p = washout::find_preset(preset)->parameters(step);
-    } else if (law_needed) {
-      const std::vector<std::pair<const char*, bool>> required = {{"--T", T.has_value()},
-                                                                  {"--eps", eps.has_value()},
-                                                                  {"--k", k.has_value()},
-                                                                  {"--d", !d.empty()}};
-      for (const auto& [name, given] : required) {
-        if (!given) throw CLI::ValidationError(name, "required without --preset");
-      }
-      p.K_beta = 0.0;
-      p.K_omega = 0.0;
-      p.beta_max_sq = 350.0;
-      p.g = 32.2;
-    }
-    if (T) p.T = *T;
-    if (eps) p.eps = *eps;
-    if (k) p.k = *k;
-    if (K_beta) p.K_beta = *K_beta;
-    if (K_omega) p.K_omega = *K_omega;
-    if (beta_max_sq) p.beta_max_sq = *beta_max_sq;
-    if (!d.empty()) {
-      p.d_x = d[0];
-      p.d_y = d[1];
-      p.d_z = d[2];
-    }
-    if (g) p.g = *g;
-    if (beta_floor_sq) p.beta_floor_sq = *beta_floor_sq;
-    if (omega_floor_sq) p.omega_floor_sq = *omega_floor_sq;
-    if (trim_return_frequency) p.trim_return_frequency = *trim_return_frequency;
-    if (attitude_return) p.attitude_return_time = *attitude_return;
-    if (gamma_leak) p.gamma_leak_time = *gamma_leak;
-    if (tilt_rate_max) p.tilt_rate_max = *tilt_rate_max * M_PI / 180.0;
-    if (tilt_gain_fraction) p.tilt_gain_fraction = *tilt_gain_fraction;
-    if (attitude_limit) p.limits.attitude = *attitude_limit * M_PI / 180.0;
-    if (accel_limit) p.limits.accel = *accel_limit;
-    if (attitude_accel_limit) p.limits.attitude_accel = *attitude_accel_limit * M_PI / 180.0;
-    if (!heading.empty()) {
-      p.heading_reference = heading == "initial"   ? washout::HeadingReference::kInitial
-                            : heading == "washout" ? washout::HeadingReference::kWashout
-                                                   : washout::HeadingReference::kNone;
-    }
-    p.yaw_washout = yaw_washout_rad_s();
-    p.h = step;
-    p.mode = mode == "listing" ? washout::Mode::kListing : washout::Mode::kCorrected;
     try {
-      p.validate();
-    } catch (const std::invalid_argument& e) {
-      throw CLI::ValidationError(e.what());
+      return ParameterChoices::resolve(step, law_needed);
+    } catch (const washout::replay::OptionError& e) {
+      throw CLI::ValidationError(e.option(), e.what());
     }
-    return p;
   }
 };
 

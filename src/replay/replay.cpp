@@ -1,5 +1,7 @@
 #include "replay.hpp"
 
+#include <array>
+
 #include <cmath>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -109,28 +111,37 @@ std::vector<Frame> load_frames(const std::string& path, std::optional<double> st
   return frames;
 }
 
-void write_header(std::ostream& os, bool with_aircraft_position, const Machine* machine) {
-  os << "t,x_c,y_c,z_c,phi_c,theta_c,psi_c,vx_c,vy_c,vz_c,"
-        "beta_cx,beta_cy,beta_cz,beta_Ax,beta_Ay,beta_Az,"
-        "p_c,q_c,r_c,p_A,q_A,r_A,phi_A,theta_A,psi_A,"
-        "a_x,a_y,a_z,u_phi,u_theta,u_psi,gamma_x,gamma_y,gamma_z,M_beta,M_omega,L,S_rate,"
-        "false_cues_beta,false_cues_omega";
-  if (with_aircraft_position) os << ",x_A,y_A,z_A";
+std::vector<std::string> column_names(bool with_aircraft_position, const Machine* machine) {
+  std::vector<std::string> names = {
+      "t",       "x_c",     "y_c",     "z_c",     "phi_c",   "theta_c", "psi_c",  "vx_c",
+      "vy_c",    "vz_c",    "beta_cx", "beta_cy", "beta_cz", "beta_Ax", "beta_Ay", "beta_Az",
+      "p_c",     "q_c",     "r_c",     "p_A",     "q_A",     "r_A",     "phi_A",  "theta_A",
+      "psi_A",   "a_x",     "a_y",     "a_z",     "u_phi",   "u_theta", "u_psi",  "gamma_x",
+      "gamma_y", "gamma_z", "M_beta",  "M_omega", "L",       "S_rate",  "false_cues_beta",
+      "false_cues_omega"};
+  if (with_aircraft_position) names.insert(names.end(), {"x_A", "y_A", "z_A"});
   if (machine) {
-    os << ",x_law,y_law,z_law,phi_law,theta_law,psi_law,limited";
-    if (machine->kind == MachineKind::kHexapod) os << ",leg_1,leg_2,leg_3,leg_4,leg_5,leg_6";
+    names.insert(names.end(), {"x_law", "y_law", "z_law", "phi_law", "theta_law", "psi_law", "limited"});
+    if (machine->kind == MachineKind::kHexapod) {
+      names.insert(names.end(), {"leg_1", "leg_2", "leg_3", "leg_4", "leg_5", "leg_6"});
+    }
   }
-  os << '\n';
+  return names;
 }
 
-namespace {
-
-void put(std::ostream& os, const Vector3d& v) {
-  os << ',' << io::format_double(v.x()) << ',' << io::format_double(v.y()) << ','
-     << io::format_double(v.z());
+void CsvSink::columns(const std::vector<std::string>& names) {
+  n_ = names.size();
+  for (std::size_t i = 0; i < n_; ++i) os_ << (i ? "," : "") << names[i];
+  os_ << '\n';
 }
 
-}  // namespace
+void CsvSink::row(const double* values) {
+  for (std::size_t i = 0; i < n_; ++i) {
+    if (i) os_ << ',';
+    if (!std::isnan(values[i])) os_ << io::format_double(values[i]);
+  }
+  os_ << '\n';
+}
 
 namespace {
 
@@ -179,8 +190,8 @@ int count_false(const Vector3d& cab, const Vector3d& aircraft, const Vector3d& t
 // The replay loop for any law: the one pipeline, engaged on the first frame and
 // stepped on every frame, the first included.
 template <class Law>
-Summary run(Law law, const std::function<bool(Frame&)>& next, const Parameters& p,
-            std::ostream* out, const std::string& source, const std::optional<Machine>& machine) {
+Summary run(Law law, const std::function<bool(Frame&)>& next, const Parameters& p, RowSink* sink,
+            const std::string& source, const std::optional<Machine>& machine) {
   Pipeline<Law> pipe = machine ? Pipeline<Law>(std::move(law), *machine)
                                : Pipeline<Law>::unlimited(std::move(law));
   const Vector3d d(p.d_x, p.d_y, p.d_z);
@@ -194,6 +205,7 @@ Summary run(Law law, const std::function<bool(Frame&)>& next, const Parameters& 
   Correlation c_beta, c_omega;
   Frame f;
   bool header_written = false;
+  std::array<double, 64> values{};  // one output row (column_names has at most 59)
   while (next(f)) {
     if (s.rows == 0) {
       const Status st = pipe.engage(f.sample);
@@ -235,37 +247,43 @@ Summary run(Law law, const std::function<bool(Frame&)>& next, const Parameters& 
         count_false(cab.omega, o.aircraft.omega, kAngularRateThreshold, s.false_omega);
     s.S += pi.total * p.h;
     s.S_incomplete += pi.complete ? 0 : 1;
-    if (out) {
+    if (sink) {
       if (!header_written) {
-        write_header(*out, f.position.has_value(), machine ? &*machine : nullptr);
+        sink->columns(column_names(f.position.has_value(), machine ? &*machine : nullptr));
         header_written = true;
       }
-      std::ostream& os = *out;
-      os << io::format_double(f.t);
-      put(os, c.head.position);
-      put(os, c.head.attitude.vector());
-      put(os, c.velocity);
-      put(os, cab.beta);
-      put(os, o.aircraft.beta);
-      put(os, cab.omega);
-      put(os, o.aircraft.omega);
-      put(os, gimbal_from_conventional(f.sample.attitude).vector());  // λ_A, eq. (2.4)
-      put(os, o.a);
-      put(os, o.u);
-      put(os, o.cab.gamma);
-      os << ',' << (pi.M_beta ? io::format_double(*pi.M_beta) : "") << ','
-         << (pi.M_omega ? io::format_double(*pi.M_omega) : "") << ',' << io::format_double(pi.L)
-         << ',' << io::format_double(pi.total) << ',' << false_beta << ',' << false_omega;
-      if (f.position) put(os, *f.position);
+      std::size_t k = 0;
+      auto put = [&](const Vector3d& v) {
+        for (int i = 0; i < 3; ++i) values[k++] = v[i];
+      };
+      values[k++] = f.t;
+      put(c.head.position);
+      put(c.head.attitude.vector());
+      put(c.velocity);
+      put(cab.beta);
+      put(o.aircraft.beta);
+      put(cab.omega);
+      put(o.aircraft.omega);
+      put(gimbal_from_conventional(f.sample.attitude).vector());  // λ_A, eq. (2.4)
+      put(o.a);
+      put(o.u);
+      put(o.cab.gamma);
+      values[k++] = pi.M_beta ? *pi.M_beta : std::nan("");
+      values[k++] = pi.M_omega ? *pi.M_omega : std::nan("");
+      values[k++] = pi.L;
+      values[k++] = pi.total;
+      values[k++] = false_beta;
+      values[k++] = false_omega;
+      if (f.position) put(*f.position);
       if (machine) {
-        put(os, c.law.position);
-        put(os, c.law.attitude.vector());
-        os << ',' << (c.limited != 0 ? 1 : 0);
+        put(c.law.position);
+        put(c.law.attitude.vector());
+        values[k++] = c.limited != 0 ? 1 : 0;
         if (machine->kind == MachineKind::kHexapod) {
-          for (int i = 0; i < 6; ++i) os << ',' << io::format_double(c.actuators[i]);
+          for (int i = 0; i < 6; ++i) values[k++] = c.actuators[i];
         }
       }
-      os << '\n';
+      sink->row(values.data());
     }
   }
   if (s.rows > 0) {
@@ -280,17 +298,32 @@ Summary run(Law law, const std::function<bool(Frame&)>& next, const Parameters& 
 
 }  // namespace
 
+Summary replay(const std::function<bool(Frame&)>& next, const Parameters& p, RowSink* sink,
+               const std::string& source, const std::optional<Machine>& machine) {
+  return run(Stepperd(p), next, p, sink, source, machine);
+}
+
 Summary replay(const std::function<bool(Frame&)>& next, const Parameters& p, std::ostream* out,
                const std::string& source, const std::optional<Machine>& machine) {
-  return run(Stepperd(p), next, p, out, source, machine);
+  std::optional<CsvSink> csv;
+  if (out) csv.emplace(*out);
+  return replay(next, p, csv ? &*csv : nullptr, source, machine);
+}
+
+Summary replay_classical(const std::function<bool(Frame&)>& next, const ClassicalParameters& c,
+                         const Parameters& index, RowSink* sink, const std::string& source,
+                         const std::optional<Machine>& machine) {
+  Parameters p = index;
+  p.h = c.h;
+  return run(ClassicalStepper(c), next, p, sink, source, machine);
 }
 
 Summary replay_classical(const std::function<bool(Frame&)>& next, const ClassicalParameters& c,
                          const Parameters& index, std::ostream* out, const std::string& source,
                          const std::optional<Machine>& machine) {
-  Parameters p = index;
-  p.h = c.h;
-  return run(ClassicalStepper(c), next, p, out, source, machine);
+  std::optional<CsvSink> csv;
+  if (out) csv.emplace(*out);
+  return replay_classical(next, c, index, csv ? &*csv : nullptr, source, machine);
 }
 
 Summary replay_classical(const std::vector<Frame>& frames, const ClassicalParameters& c,
@@ -402,6 +435,87 @@ std::optional<EpsFit> fit_eps(const std::vector<Frame>& frames, Parameters p, do
     }
   }
   return EpsFit{hi, s_hi};
+}
+
+double ParameterChoices::yaw_washout_rad_s() const {
+  if (yaw_washout.empty()) return kDefaultYawWashout;
+  std::size_t used = 0;
+  double v = 0;
+  try {
+    v = std::stod(yaw_washout, &used);
+  } catch (const std::exception&) {
+    throw OptionError("--yaw-washout", "cannot read '" + yaw_washout + "'");
+  }
+  const std::string unit = yaw_washout.substr(used);
+  if (unit == "Hz") return 2 * M_PI * v;
+  if (unit.empty() || unit == "rad/s") return v;
+  throw OptionError("--yaw-washout", "unit '" + unit + "' is not Hz or rad/s");
+}
+
+Parameters ParameterChoices::resolve(double step, bool law_needed) const {
+  constexpr double deg = M_PI / 180.0;
+  Parameters p;
+  if (!preset.empty()) {
+    const auto found = find_preset(preset);
+    if (!found) throw OptionError("--preset", "unknown preset '" + preset + "'");
+    p = found->parameters(step);
+  } else if (law_needed) {
+    const std::vector<std::pair<const char*, bool>> required = {
+        {"--T", T.has_value()}, {"--eps", eps.has_value()}, {"--k", k.has_value()}, {"--d", !d.empty()}};
+    for (const auto& [name, given] : required) {
+      if (!given) throw OptionError(name, std::string(name) + ": required without --preset");
+    }
+    p.K_beta = 0.0;
+    p.K_omega = 0.0;
+    p.beta_max_sq = 350.0;
+    p.g = 32.2;
+  }
+  if (T) p.T = *T;
+  if (eps) p.eps = *eps;
+  if (k) p.k = *k;
+  if (K_beta) p.K_beta = *K_beta;
+  if (K_omega) p.K_omega = *K_omega;
+  if (beta_max_sq) p.beta_max_sq = *beta_max_sq;
+  if (!d.empty()) {
+    if (d.size() != 3) throw OptionError("--d", "--d: needs three values d_x, d_y, d_z");
+    p.d_x = d[0];
+    p.d_y = d[1];
+    p.d_z = d[2];
+  }
+  if (g) p.g = *g;
+  if (beta_floor_sq) p.beta_floor_sq = *beta_floor_sq;
+  if (omega_floor_sq) p.omega_floor_sq = *omega_floor_sq;
+  if (trim_return_frequency) p.trim_return_frequency = *trim_return_frequency;
+  if (attitude_return) p.attitude_return_time = *attitude_return;
+  if (gamma_leak) p.gamma_leak_time = *gamma_leak;
+  if (tilt_rate_max) p.tilt_rate_max = *tilt_rate_max * deg;
+  if (tilt_gain_fraction) p.tilt_gain_fraction = *tilt_gain_fraction;
+  if (attitude_limit) p.limits.attitude = *attitude_limit * deg;
+  if (accel_limit) p.limits.accel = *accel_limit;
+  if (attitude_accel_limit) p.limits.attitude_accel = *attitude_accel_limit * deg;
+  if (!heading.empty()) {
+    if (heading == "initial") {
+      p.heading_reference = HeadingReference::kInitial;
+    } else if (heading == "washout") {
+      p.heading_reference = HeadingReference::kWashout;
+    } else if (heading == "none") {
+      p.heading_reference = HeadingReference::kNone;
+    } else {
+      throw OptionError("--heading", "--heading: '" + heading + "' is not none, initial or washout");
+    }
+  }
+  p.yaw_washout = yaw_washout_rad_s();
+  p.h = step;
+  if (mode != "corrected" && mode != "listing") {
+    throw OptionError("--mode", "--mode: '" + mode + "' is not corrected or listing");
+  }
+  p.mode = mode == "listing" ? Mode::kListing : Mode::kCorrected;
+  try {
+    p.validate();
+  } catch (const std::invalid_argument& e) {
+    throw OptionError("", e.what());
+  }
+  return p;
 }
 
 }  // namespace washout::replay

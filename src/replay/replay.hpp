@@ -7,7 +7,9 @@
 #include <functional>
 #include <iosfwd>
 #include <optional>
+#include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 #include <washout/washout.hpp>
 
@@ -119,8 +121,33 @@ class ReplayError : public std::runtime_error {
 };
 
 /// Columns of the replay output, the first seven t, x_c, y_c, z_c, phi_c, theta_c, psi_c;
-/// with a machine also x_law … psi_law, limited, and for a hexapod leg_1 … leg_6.
-void write_header(std::ostream& os, bool with_aircraft_position, const Machine* machine);
+/// x_A, y_A, z_A when the input has the aircraft's position; with a machine also
+/// x_law … psi_law, limited, and for a hexapod leg_1 … leg_6.
+[[nodiscard]] std::vector<std::string> column_names(bool with_aircraft_position,
+                                                    const Machine* machine);
+
+/// Where a replay's rows go: the CLI's CSV (`CsvSink`) or arrays (the Python module).
+class RowSink {
+ public:
+  virtual ~RowSink() = default;
+  /// Once, before the first row: the names of `column_names`.
+  virtual void columns(const std::vector<std::string>& names) = 0;
+  /// One row, in the order of the names; NaN where a value is undefined (M_beta and
+  /// M_omega where β_A or ω_A is zero).
+  virtual void row(const double* values) = 0;
+};
+
+/// Rows as CSV, each value in its shortest exact form, undefined values as empty fields.
+class CsvSink : public RowSink {
+ public:
+  explicit CsvSink(std::ostream& os) : os_(os) {}
+  void columns(const std::vector<std::string>& names) override;
+  void row(const double* values) override;
+
+ private:
+  std::ostream& os_;
+  std::size_t n_ = 0;
+};
 
 /// Replays frames given by `next` (false at the end) with parameters p (whose h is the
 /// step) through the pipeline: engage on the first frame, then step once per frame, the
@@ -131,6 +158,10 @@ void write_header(std::ostream& os, bool with_aircraft_position, const Machine* 
 [[nodiscard]] Summary replay(const std::function<bool(Frame&)>& next, const Parameters& p,
                              std::ostream* out, const std::string& source = "input",
                              const std::optional<Machine>& machine = std::nullopt);
+/// The same, the rows to `sink` if given.
+[[nodiscard]] Summary replay(const std::function<bool(Frame&)>& next, const Parameters& p,
+                             RowSink* sink, const std::string& source,
+                             const std::optional<Machine>& machine);
 
 /// Replays an in-memory trajectory.
 [[nodiscard]] Summary replay(const std::vector<Frame>& frames, const Parameters& p,
@@ -143,10 +174,52 @@ void write_header(std::ostream& os, bool with_aircraft_position, const Machine* 
     const std::function<bool(Frame&)>& next, const ClassicalParameters& c, const Parameters& index,
     std::ostream* out, const std::string& source = "input",
     const std::optional<Machine>& machine = std::nullopt);
+[[nodiscard]] Summary replay_classical(const std::function<bool(Frame&)>& next,
+                                       const ClassicalParameters& c, const Parameters& index,
+                                       RowSink* sink, const std::string& source,
+                                       const std::optional<Machine>& machine);
 [[nodiscard]] Summary replay_classical(const std::vector<Frame>& frames,
                                        const ClassicalParameters& c, const Parameters& index,
                                        std::ostream* out = nullptr,
                                        const std::optional<Machine>& machine = std::nullopt);
+
+/// A bad or missing option, named as the CLI spells it (e.g. "--T").
+class OptionError : public std::invalid_argument {
+ public:
+  OptionError(std::string option, const std::string& what)
+      : std::invalid_argument(what), option_(std::move(option)) {}
+  [[nodiscard]] const std::string& option() const { return option_; }
+
+ private:
+  std::string option_;
+};
+
+/// The quasi-optimum's parameters as a user chooses them: a preset and the options that
+/// override it, in the CLI's units (degrees where the CLI takes degrees).  One
+/// resolution for every front end: the CLI's `replay`, `compare`, `sweep` and the Python
+/// module's `replay` (same defaults, same numbers).
+struct ParameterChoices {
+  std::string preset;  ///< a name of kPresets or kStablePresets, or empty
+  std::optional<double> T, eps, k, K_beta, K_omega, beta_max_sq, g;
+  std::vector<double> d;  ///< d_x, d_y, d_z, or empty
+  std::optional<double> beta_floor_sq, omega_floor_sq, attitude_return, gamma_leak,
+      tilt_rate_max /*deg/s*/, tilt_gain_fraction, attitude_limit /*deg*/, accel_limit,
+      attitude_accel_limit /*deg/s²*/, trim_return_frequency;
+  std::string heading;      ///< none, initial, washout; empty: the preset's (none without)
+  std::string yaw_washout;  ///< "0.2", "0.2rad/s" or "0.03Hz"; empty: the default
+  std::string mode = "corrected";
+  std::string format = "replay";  ///< the input: replay or jsbsim
+
+  [[nodiscard]] InputFormat input_format() const {
+    return format == "jsbsim" ? InputFormat::kJsbsim : InputFormat::kReplay;
+  }
+  /// The yaw-washout break frequency, rad/s.  Throws OptionError.
+  [[nodiscard]] double yaw_washout_rad_s() const;
+  /// The parameters for step `step`: the preset's, or (when `law_needed`, as it is but
+  /// for the classical washout, which takes only the index weights) --T, --eps, --k and
+  /// --d are required; then every option given.  Validated.  Throws OptionError.
+  [[nodiscard]] Parameters resolve(double step, bool law_needed = true) const;
+};
 
 /// The one classical parameter that makes the peak excursion equal `limit` on the
 /// most-used axis: the scale (the same on every axis) where full scale leaves the limit,
