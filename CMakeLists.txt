@@ -8,6 +8,7 @@ option(WASHOUT_BUILD_EXAMPLES "Build the examples" ${PROJECT_IS_TOP_LEVEL})
 option(WASHOUT_BUILD_BENCHMARKS "Build the benchmarks (Google Benchmark)" OFF)
 option(WASHOUT_BUILD_FUZZERS "Build the libFuzzer targets (clang)" OFF)
 option(WASHOUT_BUILD_C_API "Build the C interface washout::washout_c (shared) and washout_c_static" ON)
+option(WASHOUT_BUILD_PYTHON "Build the Python module washout (pybind11, numpy; needs the tools)" OFF)
 option(WASHOUT_WARNINGS_AS_ERRORS "Treat warnings on the project's own targets as errors" OFF)
 
 if(NOT TARGET Eigen3::Eigen)

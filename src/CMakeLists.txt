@@ -24,6 +24,8 @@ add_custom_target(trajectories
 
 # CSV in and out (file:line:column errors, atomic output).
 add_library(washout_io STATIC io/csv.cpp)
+# Position-independent, so that the Python module (a shared object) can link them.
+set_target_properties(washout_io PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(washout_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/io)
 target_compile_features(washout_io PUBLIC cxx_std_17)
 washout_add_warnings(washout_io)
@@ -31,12 +33,14 @@ washout_add_warnings(washout_io)
 # Machine descriptions in files (JSON through nlohmann/json, header-only from Debian).
 find_package(nlohmann_json 3 REQUIRED)
 add_library(washout_machine_file STATIC machine/machine_file.cpp)
+set_target_properties(washout_machine_file PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(washout_machine_file PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/machine)
 target_link_libraries(washout_machine_file PUBLIC washout::washout PRIVATE nlohmann_json::nlohmann_json)
 washout_add_warnings(washout_machine_file)
 
 # Replays of trajectories through the stepper, their summaries and the eps fit.
 add_library(washout_replay STATIC replay/replay.cpp)
+set_target_properties(washout_replay PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(washout_replay PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/replay)
 target_link_libraries(washout_replay PUBLIC washout::washout washout_io washout_machine_file
                       PRIVATE nlohmann_json::nlohmann_json)
@@ -50,3 +54,8 @@ target_link_libraries(washout-cli PRIVATE washout_replay CLI11::CLI11 Threads::T
 target_compile_definitions(washout-cli PRIVATE
   WASHOUT_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools" WASHOUT_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 washout_add_warnings(washout-cli)
+
+# The Python module (WASHOUT_BUILD_PYTHON).
+if(WASHOUT_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()

@@ -194,3 +194,11 @@ if(WASHOUT_BUILD_C_API)
   washout_add_warnings(c_api_test)
   gtest_discover_tests(c_api_test DISCOVERY_TIMEOUT 60)
 endif()
+
+# The Python module against the CLI (Debian's /usr/bin/python3, pytest, numpy).
+if(WASHOUT_BUILD_PYTHON)
+  add_test(NAME Python.Pytest
+           COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(Python.Pytest PROPERTIES ENVIRONMENT
+    "PYTHONPATH=${PROJECT_BINARY_DIR}/python;WASHOUT_CLI=$<TARGET_FILE:washout-cli>;WASHOUT_DATA=${PROJECT_SOURCE_DIR}/data")
+endif()

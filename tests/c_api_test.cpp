@@ -2,8 +2,6 @@
 // takes (specific force against inertial acceleration), the machine's states through it,
 // and its numbers against the C++ pipeline it wraps.
 
-#include "washout/washout.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -13,6 +11,7 @@
 #include "washout/hosts.hpp"
 #include "washout/pipeline.hpp"
 #include "washout/presets.hpp"
+#include "washout/washout.h"
 
 namespace {
 
@@ -53,7 +52,9 @@ washout_output output() {
 
 struct Filter {
   washout_filter* f = nullptr;
-  explicit Filter(const washout_config& c) { EXPECT_EQ(washout_create(&c, &f), WASHOUT_OK) << washout_last_error(); }
+  explicit Filter(const washout_config& c) {
+    EXPECT_EQ(washout_create(&c, &f), WASHOUT_OK) << washout_last_error();
+  }
   ~Filter() { washout_destroy(f); }
 };
 

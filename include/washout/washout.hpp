@@ -6,6 +6,7 @@
 #include "washout/frames.hpp"
 #include "washout/heading.hpp"
 #include "washout/hosts.hpp"
+#include "washout/law_limits.hpp"
 #include "washout/laws.hpp"
 #include "washout/limiter.hpp"
 #include "washout/linear.hpp"

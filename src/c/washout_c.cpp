@@ -2,8 +2,6 @@
 // named machine, with the preset's parameters as `washout replay` resolves them.
 // Nothing throws across it: every entry point catches and returns a status.
 
-#include "washout/washout.h"
-
 #include <cmath>
 #include <exception>
 #include <new>
@@ -13,6 +11,7 @@
 #include "washout/hosts.hpp"
 #include "washout/pipeline.hpp"
 #include "washout/presets.hpp"
+#include "washout/washout.h"
 
 struct washout_filter {
   washout::Pipeline<washout::Stepperd> pipe;
@@ -78,7 +77,8 @@ int washout_create(const washout_config* config, washout_filter** out) {
   if (out == nullptr) return fail(WASHOUT_INVALID_ARGUMENT, "washout_create: out is NULL");
   *out = nullptr;
   if (config == nullptr || config->struct_size < sizeof(washout_config)) {
-    return fail(WASHOUT_INVALID_ARGUMENT, "washout_create: config is NULL or its struct_size too small");
+    return fail(WASHOUT_INVALID_ARGUMENT,
+                "washout_create: config is NULL or its struct_size too small");
   }
   if (config->preset == nullptr) return fail(WASHOUT_UNKNOWN_PRESET, "washout_create: no preset");
   if (config->machine == nullptr) {
@@ -96,9 +96,13 @@ int washout_create(const washout_config* config, washout_filter** out) {
     washout::Parameters p = preset->parameters(config->dt);
     switch (config->heading) {
       case WASHOUT_HEADING_DEFAULT:
-      case WASHOUT_HEADING_WASHOUT: p.heading_reference = washout::HeadingReference::kWashout; break;
+      case WASHOUT_HEADING_WASHOUT:
+        p.heading_reference = washout::HeadingReference::kWashout;
+        break;
       case WASHOUT_HEADING_NONE: p.heading_reference = washout::HeadingReference::kNone; break;
-      case WASHOUT_HEADING_INITIAL: p.heading_reference = washout::HeadingReference::kInitial; break;
+      case WASHOUT_HEADING_INITIAL:
+        p.heading_reference = washout::HeadingReference::kInitial;
+        break;
       default: return fail(WASHOUT_INVALID_ARGUMENT, "washout_create: unknown heading");
     }
     washout::Machine m;

@@ -1,7 +1,6 @@
 #include "replay.hpp"
 
 #include <array>
-
 #include <cmath>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -70,7 +69,8 @@ bool FrameReader::read(Frame& f) {
         std::abs((f.t - *last_t_) - step_) > kStepJitterTolerance * step_) {
       throw io::CsvError(csv_.path(), f.line, c_t_ + 1,
                          "time step " + io::format_double(f.t - *last_t_) + " differs from " +
-                             io::format_double(step_) + " by more than 0.1 %: the step is not uniform (give --h)");
+                             io::format_double(step_) +
+                             " by more than 0.1 %: the step is not uniform (give --h)");
     }
   }
   last_t_ = f.t;
@@ -112,16 +112,50 @@ std::vector<Frame> load_frames(const std::string& path, std::optional<double> st
 }
 
 std::vector<std::string> column_names(bool with_aircraft_position, const Machine* machine) {
-  std::vector<std::string> names = {
-      "t",       "x_c",     "y_c",     "z_c",     "phi_c",   "theta_c", "psi_c",  "vx_c",
-      "vy_c",    "vz_c",    "beta_cx", "beta_cy", "beta_cz", "beta_Ax", "beta_Ay", "beta_Az",
-      "p_c",     "q_c",     "r_c",     "p_A",     "q_A",     "r_A",     "phi_A",  "theta_A",
-      "psi_A",   "a_x",     "a_y",     "a_z",     "u_phi",   "u_theta", "u_psi",  "gamma_x",
-      "gamma_y", "gamma_z", "M_beta",  "M_omega", "L",       "S_rate",  "false_cues_beta",
-      "false_cues_omega"};
+  std::vector<std::string> names = {"t",
+                                    "x_c",
+                                    "y_c",
+                                    "z_c",
+                                    "phi_c",
+                                    "theta_c",
+                                    "psi_c",
+                                    "vx_c",
+                                    "vy_c",
+                                    "vz_c",
+                                    "beta_cx",
+                                    "beta_cy",
+                                    "beta_cz",
+                                    "beta_Ax",
+                                    "beta_Ay",
+                                    "beta_Az",
+                                    "p_c",
+                                    "q_c",
+                                    "r_c",
+                                    "p_A",
+                                    "q_A",
+                                    "r_A",
+                                    "phi_A",
+                                    "theta_A",
+                                    "psi_A",
+                                    "a_x",
+                                    "a_y",
+                                    "a_z",
+                                    "u_phi",
+                                    "u_theta",
+                                    "u_psi",
+                                    "gamma_x",
+                                    "gamma_y",
+                                    "gamma_z",
+                                    "M_beta",
+                                    "M_omega",
+                                    "L",
+                                    "S_rate",
+                                    "false_cues_beta",
+                                    "false_cues_omega"};
   if (with_aircraft_position) names.insert(names.end(), {"x_A", "y_A", "z_A"});
   if (machine) {
-    names.insert(names.end(), {"x_law", "y_law", "z_law", "phi_law", "theta_law", "psi_law", "limited"});
+    names.insert(names.end(),
+                 {"x_law", "y_law", "z_law", "phi_law", "theta_law", "psi_law", "limited"});
     if (machine->kind == MachineKind::kHexapod) {
       names.insert(names.end(), {"leg_1", "leg_2", "leg_3", "leg_4", "leg_5", "leg_6"});
     }
@@ -192,8 +226,8 @@ int count_false(const Vector3d& cab, const Vector3d& aircraft, const Vector3d& t
 template <class Law>
 Summary run(Law law, const std::function<bool(Frame&)>& next, const Parameters& p, RowSink* sink,
             const std::string& source, const std::optional<Machine>& machine) {
-  Pipeline<Law> pipe = machine ? Pipeline<Law>(std::move(law), *machine)
-                               : Pipeline<Law>::unlimited(std::move(law));
+  Pipeline<Law> pipe =
+      machine ? Pipeline<Law>(std::move(law), *machine) : Pipeline<Law>::unlimited(std::move(law));
   const Vector3d d(p.d_x, p.d_y, p.d_z);
   Summary s;
   if (machine) {
@@ -460,8 +494,10 @@ Parameters ParameterChoices::resolve(double step, bool law_needed) const {
     if (!found) throw OptionError("--preset", "unknown preset '" + preset + "'");
     p = found->parameters(step);
   } else if (law_needed) {
-    const std::vector<std::pair<const char*, bool>> required = {
-        {"--T", T.has_value()}, {"--eps", eps.has_value()}, {"--k", k.has_value()}, {"--d", !d.empty()}};
+    const std::vector<std::pair<const char*, bool>> required = {{"--T", T.has_value()},
+                                                                {"--eps", eps.has_value()},
+                                                                {"--k", k.has_value()},
+                                                                {"--d", !d.empty()}};
     for (const auto& [name, given] : required) {
       if (!given) throw OptionError(name, std::string(name) + ": required without --preset");
     }
@@ -501,7 +537,8 @@ Parameters ParameterChoices::resolve(double step, bool law_needed) const {
     } else if (heading == "none") {
       p.heading_reference = HeadingReference::kNone;
     } else {
-      throw OptionError("--heading", "--heading: '" + heading + "' is not none, initial or washout");
+      throw OptionError("--heading",
+                        "--heading: '" + heading + "' is not none, initial or washout");
     }
   }
   p.yaw_washout = yaw_washout_rad_s();

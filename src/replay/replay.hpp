@@ -50,7 +50,9 @@ class FrameReader {
   /// The step: the one given, or the input's (from its first two rows).
   [[nodiscard]] double step() const { return step_; }
   /// True if a JSBSim log had no gravity column (the standard gravity was used).
-  [[nodiscard]] bool standard_gravity_assumed() const { return !c_g_ && format_ == InputFormat::kJsbsim; }
+  [[nodiscard]] bool standard_gravity_assumed() const {
+    return !c_g_ && format_ == InputFormat::kJsbsim;
+  }
   /// Next frame; false at the end of the file.  Throws io::CsvError.
   bool next(Frame& f);
 
@@ -100,9 +102,9 @@ struct Summary {
   std::size_t limited_rows = 0;  ///< rows where the limit stage changed the command
   std::string machine;           ///< the machine's name; empty for an unlimited replay
   MachineKind machine_kind = MachineKind::kGantry;
-  Hexapod hexapod;                ///< its legs' limits, when a hexapod
-  double leg_min = INFINITY;      ///< shortest leg commanded, ft (hexapod)
-  double leg_max = -INFINITY;     ///< longest leg commanded, ft (hexapod)
+  Hexapod hexapod;             ///< its legs' limits, when a hexapod
+  double leg_min = INFINITY;   ///< shortest leg commanded, ft (hexapod)
+  double leg_max = -INFINITY;  ///< longest leg commanded, ft (hexapod)
   [[nodiscard]] double peak_excursion() const { return peak.maxCoeff(); }
   [[nodiscard]] double limited_fraction() const {
     return rows > 0 ? static_cast<double>(limited_rows) / static_cast<double>(rows) : 0.0;
@@ -170,10 +172,10 @@ class CsvSink : public RowSink {
 
 /// The same with the classical washout; `index` supplies the weights and d of the
 /// report's index S (so that S is comparable with a quasi-optimum replay).
-[[nodiscard]] Summary replay_classical(
-    const std::function<bool(Frame&)>& next, const ClassicalParameters& c, const Parameters& index,
-    std::ostream* out, const std::string& source = "input",
-    const std::optional<Machine>& machine = std::nullopt);
+[[nodiscard]] Summary replay_classical(const std::function<bool(Frame&)>& next,
+                                       const ClassicalParameters& c, const Parameters& index,
+                                       std::ostream* out, const std::string& source = "input",
+                                       const std::optional<Machine>& machine = std::nullopt);
 [[nodiscard]] Summary replay_classical(const std::function<bool(Frame&)>& next,
                                        const ClassicalParameters& c, const Parameters& index,
                                        RowSink* sink, const std::string& source,

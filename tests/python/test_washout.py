@@ -1,0 +1,105 @@
+"""The Python module against the CLI: the same numbers to the last digit, the same
+defaults, the CLI's messages as exceptions, and no copy of the output's columns.
+
+Run by ctest (Python.Pytest) with PYTHONPATH at the build's python/, WASHOUT_CLI the
+washout executable and WASHOUT_DATA the data/ folder.
+"""
+import os
+import subprocess
+import tempfile
+
+import numpy as np
+import pytest
+
+import washout
+
+CLI = os.environ["WASHOUT_CLI"]
+DATA = os.environ["WASHOUT_DATA"]
+COLUMNS = "t phi theta psi ax ay az p q r".split()
+
+
+def samples(path):
+    d = np.genfromtxt(path, delimiter=",", skip_header=1, names=True)
+    return np.column_stack([d[c] for c in COLUMNS])
+
+
+def cli(path, *options):
+    with tempfile.TemporaryDirectory() as tmp:
+        out = os.path.join(tmp, "out.csv")
+        subprocess.run([CLI, "replay", path, "-o", out, *options], check=True,
+                       stdout=subprocess.DEVNULL)
+        return np.genfromtxt(out, delimiter=",", names=True)
+
+
+def same(py, ref):
+    # The CLI adds x_A, y_A, z_A when its input file has the aircraft's position.
+    assert set(py) <= set(ref.dtype.names)
+    assert set(ref.dtype.names) - set(py) <= {"x_A", "y_A", "z_A"}
+    for name in py:
+        assert np.array_equal(py[name], ref[name], equal_nan=True), name
+
+
+def test_lists():
+    assert len(washout.presets()) == 36
+    assert "landing-case2-T10" in washout.presets()
+    assert "tracking-case4-stable" in washout.presets()
+    assert washout.machines() == ["report-gantry", "hexapod-generic"]
+
+
+@pytest.mark.parametrize("flight, options, kwargs", [
+    ("landing.csv", ["--preset", "landing-case2-stable", "--machine", "report-gantry"],
+     dict(preset="landing-case2-stable", machine="report-gantry")),
+    ("jsbsim/steep-turn.replay.csv",
+     ["--preset", "landing-case1-T10", "--machine", "hexapod-generic", "--heading", "washout",
+      "--attitude-return", "4", "--gamma-leak", "10", "--tilt-rate-max", "3",
+      "--yaw-washout", "0.03Hz"],
+     dict(preset="landing-case1-T10", machine="hexapod-generic", heading="washout",
+          attitude_return=4, gamma_leak=10, tilt_rate_max=3, yaw_washout="0.03Hz")),
+    ("tracking.csv", ["--T", "10", "--eps", "0.1", "--k", "130", "--d", "15,10,15"],
+     dict(T=10, eps=0.1, k=130, d=(15, 10, 15))),
+    ("pullup.csv", ["--algorithm", "classical", "--machine", "report-gantry"],
+     dict(algorithm="classical", machine="report-gantry")),
+])
+def test_replay_gives_the_cli_numbers(flight, options, kwargs):
+    path = os.path.join(DATA, flight)
+    same(washout.replay(samples(path), **kwargs), cli(path, *options))
+
+
+def test_errors_carry_the_cli_messages():
+    s = samples(os.path.join(DATA, "landing.csv"))
+    with pytest.raises(ValueError, match="unknown preset 'nope'"):
+        washout.replay(s, preset="nope")
+    with pytest.raises(ValueError, match="--T: required without --preset"):
+        washout.replay(s)
+    with pytest.raises(ValueError, match="N x 10"):
+        washout.replay(s[:, :9], preset="landing-case2-T10")
+    with pytest.raises(TypeError, match="unknown option 'epsilon'"):
+        washout.replay(s, preset="landing-case2-T10", epsilon=1)
+    with pytest.raises(ValueError, match="machine"):
+        washout.replay(s, preset="landing-case2-T10", machine="no-such-machine")
+    bent = s.copy()
+    bent[5, 0] += 0.01
+    with pytest.raises(ValueError, match="not uniform"):
+        washout.replay(bent, preset="landing-case2-T10")
+
+
+def test_columns_are_views_of_one_array():
+    r = washout.replay(samples(os.path.join(DATA, "landing.csv")), preset="landing-case2-T10")
+    assert r["x_c"].base is not None and r["x_c"].base is r["y_c"].base
+
+
+def test_pipeline_steps_as_the_replay():
+    s = samples(os.path.join(DATA, "landing.csv"))
+    ref = washout.replay(s, preset="landing-case2-stable", machine="report-gantry")
+    pipe = washout.Pipeline("landing-case2-stable", "report-gantry", h=s[1, 0] - s[0, 0])
+    pipe.engage(s[0, 1:])
+    for k in range(len(s)):
+        cmd = pipe.step(s[k, 1:])
+        assert cmd["position"][0] == ref["x_c"][k]
+        assert cmd["gimbal_angles"][0] == ref["phi_c"][k]
+    assert pipe.state == "running"
+    pipe.park()
+    while pipe.state != "parked":
+        pipe.idle()
+    with pytest.raises(ValueError, match="parked"):
+        pipe.step(s[0, 1:])
