@@ -82,6 +82,7 @@ program host
   end do
   close(u)
   call washout_destroy(filter)
+  deallocate(rows, values, preset_c, machine_c)
   if (st /= WASHOUT_OK) then
     print '(a, i0, 2a)', 'frame ', k, ': ', washout_status(st)
     stop 1
