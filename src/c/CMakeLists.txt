@@ -1,10 +1,12 @@
 # The C interface (include/washout/washout.h), shared and static, installed with the
-# package.  The machine-file reader is compiled in, so neither carries a dependency
-# beyond the C++ runtime (nlohmann/json and Eigen are header-only).
+# package.  The machine-file reader and the replay's parameter resolution are compiled
+# in, so neither carries a dependency beyond the C++ runtime (nlohmann/json and Eigen are
+# header-only).
 find_package(nlohmann_json 3 REQUIRED)
-add_library(washout_c_objects OBJECT washout_c.cpp ../machine/machine_file.cpp)
+add_library(washout_c_objects OBJECT washout_c.cpp ../machine/machine_file.cpp
+                                     ../replay/replay.cpp ../io/csv.cpp)
 set_target_properties(washout_c_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
-target_include_directories(washout_c_objects PRIVATE ../machine)
+target_include_directories(washout_c_objects PRIVATE ../machine ../replay ../io)
 target_link_libraries(washout_c_objects PRIVATE washout::washout nlohmann_json::nlohmann_json)
 washout_add_warnings(washout_c_objects)
 

@@ -1,5 +1,6 @@
 // The C interface (washout/washout.h) over the one pipeline: Pipeline<Stepperd> on the
-// named machine, with the preset's parameters as `washout replay` resolves them.
+// named machine, with the preset's parameters resolved as `washout replay` resolves them
+// (replay::ParameterChoices).
 // Nothing throws across it: every entry point catches and returns a status.
 
 #include <cmath>
@@ -8,6 +9,7 @@
 #include <string>
 
 #include "machine_file.hpp"
+#include "replay.hpp"
 #include "washout/hosts.hpp"
 #include "washout/pipeline.hpp"
 #include "washout/presets.hpp"
@@ -87,24 +89,22 @@ int washout_create(const washout_config* config, washout_filter** out) {
   if (!(std::isfinite(config->dt) && config->dt > 0)) {
     return fail(WASHOUT_INVALID_ARGUMENT, "washout_create: dt must be finite and > 0");
   }
-  const auto preset = washout::find_preset(config->preset);
-  if (!preset) {
+  if (!washout::find_preset(config->preset)) {
     return fail(WASHOUT_UNKNOWN_PRESET,
                 std::string("washout_create: unknown preset '") + config->preset + "'");
   }
   try {
-    washout::Parameters p = preset->parameters(config->dt);
+    // The parameters as `washout replay --preset P --heading H` resolves them.
+    washout::replay::ParameterChoices choices;
+    choices.preset = config->preset;
     switch (config->heading) {
       case WASHOUT_HEADING_DEFAULT:
-      case WASHOUT_HEADING_WASHOUT:
-        p.heading_reference = washout::HeadingReference::kWashout;
-        break;
-      case WASHOUT_HEADING_NONE: p.heading_reference = washout::HeadingReference::kNone; break;
-      case WASHOUT_HEADING_INITIAL:
-        p.heading_reference = washout::HeadingReference::kInitial;
-        break;
+      case WASHOUT_HEADING_WASHOUT: choices.heading = "washout"; break;
+      case WASHOUT_HEADING_NONE: choices.heading = "none"; break;
+      case WASHOUT_HEADING_INITIAL: choices.heading = "initial"; break;
       default: return fail(WASHOUT_INVALID_ARGUMENT, "washout_create: unknown heading");
     }
+    const washout::Parameters p = choices.resolve(config->dt);
     washout::Machine m;
     try {
       m = washout::machine_file::load(config->machine);

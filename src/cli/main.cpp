@@ -233,15 +233,7 @@ int cmd_replay(const std::string& input, const std::string& output, const Parame
     washout::replay::FrameReader reader(input, po.h, po.input_format());
     // The index S is computed with the preset's (or the options', or the default) weights.
     const Parameters index = po.resolve(reader.step(), /*law_needed=*/false);
-    washout::ClassicalParameters c;
-    c.h = reader.step();
-    c.g = index.g;
-    c.heading_reference = index.heading_reference;
-    c.yaw_washout = index.yaw_washout;
-    // The law-limit options act on either algorithm; unset ones keep the classical's.
-    if (po.attitude_limit) c.limits.attitude = index.limits.attitude;
-    if (po.accel_limit) c.limits.accel = index.limits.accel;
-    if (po.attitude_accel_limit) c.limits.attitude_accel = index.limits.attitude_accel;
+    washout::ClassicalParameters c = po.classical(index);
     classical.apply(c);
     washout::io::AtomicFile out(output);
     const auto s =

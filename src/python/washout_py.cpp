@@ -163,15 +163,7 @@ py::dict replay(const py::array_t<double, py::array::c_style | py::array::forcec
   ArraySink sink(n);
   try {
     if (algorithm == "classical") {
-      washout::ClassicalParameters cp;
-      cp.h = step;
-      cp.g = p.g;
-      cp.heading_reference = p.heading_reference;
-      cp.yaw_washout = p.yaw_washout;
-      if (c.attitude_limit) cp.limits.attitude = p.limits.attitude;
-      if (c.accel_limit) cp.limits.accel = p.limits.accel;
-      if (c.attitude_accel_limit) cp.limits.attitude_accel = p.limits.attitude_accel;
-      (void)washout::replay::replay_classical(next, cp, p, &sink, "samples", m);
+      (void)washout::replay::replay_classical(next, c.classical(p), p, &sink, "samples", m);
     } else if (algorithm == "quasi-optimum") {
       (void)washout::replay::replay(next, p, &sink, "samples", m);
     } else {

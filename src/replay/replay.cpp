@@ -471,6 +471,18 @@ std::optional<EpsFit> fit_eps(const std::vector<Frame>& frames, Parameters p, do
   return EpsFit{hi, s_hi};
 }
 
+ClassicalParameters ParameterChoices::classical(const Parameters& index) const {
+  ClassicalParameters c;
+  c.h = index.h;
+  c.g = index.g;
+  c.heading_reference = index.heading_reference;
+  c.yaw_washout = index.yaw_washout;
+  if (attitude_limit) c.limits.attitude = index.limits.attitude;
+  if (accel_limit) c.limits.accel = index.limits.accel;
+  if (attitude_accel_limit) c.limits.attitude_accel = index.limits.attitude_accel;
+  return c;
+}
+
 double ParameterChoices::yaw_washout_rad_s() const {
   if (yaw_washout.empty()) return kDefaultYawWashout;
   std::size_t used = 0;

@@ -221,6 +221,10 @@ struct ParameterChoices {
   /// for the classical washout, which takes only the index weights) --T, --eps, --k and
   /// --d are required; then every option given.  Validated.  Throws OptionError.
   [[nodiscard]] Parameters resolve(double step, bool law_needed = true) const;
+  /// The classical washout for `index` (resolve(step, false)): its step, g, heading and
+  /// yaw washout from `index`, and the law-limit options where given (unset ones keep
+  /// the classical's defaults).
+  [[nodiscard]] ClassicalParameters classical(const Parameters& index) const;
 };
 
 /// The one classical parameter that makes the peak excursion equal `limit` on the
