@@ -5,6 +5,7 @@
 #include "replay.hpp"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -13,6 +14,7 @@
 #include <new>
 #include <sstream>
 #include <string>
+#include <thread>
 
 #include "allocation_counter.hpp"  // counts every global allocation
 #include "csv.hpp"
@@ -145,6 +147,30 @@ TEST(Replay, AtomicFileLeavesTheOldFileOrNone) {
   EXPECT_EQ(content, "new");
 }
 
+// `-o /dev/null` once renamed a temporary file over /dev/null, replacing the device (as
+// root).  A FIFO stands in for it here: after the commit it is still a FIFO, and its
+// reader got the data.
+TEST(Replay, AtomicFileWritesADeviceInPlace) {
+  const std::string path = temp_path("fifo");
+  fs::remove(path);
+  ASSERT_EQ(::mkfifo(path.c_str(), 0600), 0);
+  std::string got;
+  std::thread reader([&] {
+    std::ifstream in(path);
+    std::getline(in, got);
+  });
+  {
+    io::AtomicFile f(path);
+    EXPECT_TRUE(f.temporary_path().empty());
+    f.stream() << "through the pipe\n";
+    f.commit();
+  }
+  reader.join();
+  EXPECT_TRUE(fs::is_fifo(path)) << "the FIFO was replaced";
+  EXPECT_EQ(got, "through the pipe");
+  fs::remove(path);
+}
+
 TEST(Replay, FormatDoubleRoundTrips) {
   for (double v : {0.1, 1.0 / 3.0, -2.5e-300, 6.02214076e23, 0.0, -0.0}) {
     EXPECT_EQ(std::stod(io::format_double(v)), v);
@@ -203,13 +229,16 @@ TEST(Replay, YardsticksOnKnownCases) {
     ASSERT_TRUE(std::getline(in, line));
     std::vector<double> v;
     std::stringstream cells(line);
-    for (std::string cell; std::getline(cells, cell, ',');) v.push_back(cell.empty() ? NAN : std::stod(cell));
+    for (std::string cell; std::getline(cells, cell, ',');)
+      v.push_back(cell.empty() ? NAN : std::stod(cell));
     const Vector3d cab_accel = f.sample.accel + Vector3d(v[25], v[26], v[27]);
     const Vector3d realised = 0.5 * (cab_accel + a_prev);
-    const Vector3d expected = sense(C_body_inertial(lambda), realised, Vector3d(Vector3d::Zero()), p.g).beta;
+    const Vector3d expected =
+        sense(C_body_inertial(lambda), realised, Vector3d(Vector3d::Zero()), p.g).beta;
     worst = std::max(worst, (Vector3d(v[10], v[11], v[12]) - expected).cwiseAbs().maxCoeff());
     lambda = {v[4], v[5], v[6]};
-    worst_attitude = std::max(worst_attitude, (lambda.vector() - Vector3d(v[22], v[23], v[24])).cwiseAbs().maxCoeff());
+    worst_attitude = std::max(
+        worst_attitude, (lambda.vector() - Vector3d(v[22], v[23], v[24])).cwiseAbs().maxCoeff());
     a_prev = cab_accel;
   }
   EXPECT_LT(worst, 1e-9);

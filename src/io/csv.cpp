@@ -143,14 +143,26 @@ void unregister_temporary(int slot) {
 
 }  // namespace
 
-AtomicFile::AtomicFile(std::string path)
-    : path_(std::move(path)), tmp_(path_ + ".tmp." + std::to_string(::getpid())) {
+AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
+  std::error_code ec;
+  const std::filesystem::file_status st = std::filesystem::status(path_, ec);
+  if (!ec && std::filesystem::exists(st) && !std::filesystem::is_regular_file(st) &&
+      !std::filesystem::is_directory(st)) {
+    // A device, FIFO or terminal (/dev/null, /dev/stdout): written in place.  Renaming a
+    // temporary file over it would replace the device itself (as root, /dev/null).
+    direct_ = true;
+    out_.open(path_, std::ios::binary);
+    if (!out_) throw std::runtime_error(path_ + ": cannot open for writing");
+    return;
+  }
+  tmp_ = path_ + ".tmp." + std::to_string(::getpid());
   out_.open(tmp_, std::ios::binary | std::ios::trunc);
   if (!out_) throw std::runtime_error(path_ + ": cannot open for writing");
   slot_ = register_temporary(tmp_);
 }
 
 AtomicFile::~AtomicFile() {
+  if (direct_) return;
   unregister_temporary(slot_);
   if (!committed_) {
     out_.close();
@@ -163,6 +175,10 @@ void AtomicFile::commit() {
   out_.flush();
   out_.close();
   if (!out_) throw std::runtime_error(path_ + ": write failed");
+  if (direct_) {
+    committed_ = true;
+    return;
+  }
   std::error_code ec;
   std::filesystem::rename(tmp_, path_, ec);
   if (ec) throw std::runtime_error(path_ + ": cannot rename into place: " + ec.message());

@@ -71,6 +71,8 @@ class CsvReader {
 /// error, an exception) the temporary file is removed and PATH is untouched.  The first
 /// AtomicFile installs handlers for SIGINT, SIGTERM and SIGHUP that remove every open
 /// temporary file before the process ends, so an interrupt leaves PATH as it was too.
+/// A PATH that exists and is neither a regular file nor a directory (/dev/null, a FIFO,
+/// a terminal) is written in place: renaming over it would replace the device.
 class AtomicFile {
  public:
   explicit AtomicFile(std::string path);
@@ -88,6 +90,7 @@ class AtomicFile {
   std::ofstream out_;
   int slot_ = -1;
   bool committed_ = false;
+  bool direct_ = false;  // not a regular file: written in place, nothing renamed
 };
 
 }  // namespace washout::io
