@@ -362,7 +362,8 @@ class Stepper {
   PvCoefficients<Scalar> pv_coeff_;
   Scalar g_, h_, k_, K_beta_, K_omega_, damping_, beta_floor_sq_, omega_floor_sq_, return_time_,
       return_rate_, tilt_rate_max_, leak_factor_;
-  // The γ-gain bound's fraction and the leak and return rates' sum and product (item 25).
+  // The γ-gain bound's fraction (item 25), the law's own limits (item 26), and the leak
+  // and return rates' sum and product.
   Scalar tilt_gain_fraction_, attitude_limit_, accel_limit_, attitude_accel_limit_, e1_, e0_;
   Vector3<Scalar> gamma_before_ = Vector3<Scalar>::Zero();  // γ before the last step
   Output output_{};
