@@ -209,13 +209,7 @@ INSTANTIATE_TEST_SUITE_P(Builtin, PipelineOnMachine,
 // The attitude's return to neutral (Parameters::attitude_return_time) brings it home
 // below 3 °/s; the yaw washes out with the heading reference.
 TEST(Pipeline, AttitudeReturnRemovesTheOffsetALimitLeaves) {
-  test::LevelFlightBuilder b(0.05);
-  b.segment(5, 0);
-  b.segment(3, M_PI / 4);
-  b.segment(20, M_PI / 4);
-  b.segment(3, 0);
-  b.segment(40, 0);
-  const std::vector<AircraftSampled> s = b.take();
+  const std::vector<AircraftSampled> s = test::turn_45_and_level().samples;
   for (double tau : {0.0, 4.0}) {
     Parameters p = find_preset("landing-case1-T10")->parameters(0.05);
     p.heading_reference = HeadingReference::kWashout;

@@ -61,6 +61,18 @@ inline Flight turn_360(double sign) {
   return {sign > 0 ? "turn-360-right" : "turn-360-left", h, b.take()};
 }
 
+// A coordinated 45° turn: 5 s level, rolled in over 3 s, held 20 s, rolled out over 3 s,
+// then 40 s of level flight (the roll-out ends at 31 s).
+inline Flight turn_45_and_level() {
+  LevelFlightBuilder b(0.05);
+  b.segment(5, 0);
+  b.segment(3, M_PI / 4);
+  b.segment(20, M_PI / 4);
+  b.segment(3, 0);
+  b.segment(40, 0);
+  return {"turn-45", 0.05, b.take()};
+}
+
 inline Flight holding_pattern() {
   const double h = 0.05, bank = std::atan(200.0 * 3.0 * M_PI / 180.0 / 32.2);  // 3 °/s
   LevelFlightBuilder b(h);

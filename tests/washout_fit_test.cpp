@@ -94,13 +94,7 @@ void expect_home(const Flown& r, const std::string& what) {
 // A coordinated 45° turn held 20 s and rolled out, then 40 s of level flight; the
 // synthetic holding pattern (torture.hpp; ends with a 58-s straight leg).
 TEST(WashoutFit, HomeAfterATurnAndAHoldingPattern) {
-  test::LevelFlightBuilder b(0.05);
-  b.segment(5, 0);
-  b.segment(3, M_PI / 4);
-  b.segment(20, M_PI / 4);
-  b.segment(3, 0);
-  b.segment(40, 0);
-  const Flight turn{"turn-45", 0.05, b.take()};
+  const Flight turn = test::turn_45_and_level();
   const Flight hold = test::holding_pattern();
   for (const Flight* f : {&turn, &hold}) {
     // Each ends with its roll-out and then 40 s (the turn) or 58 s (the holding) level.
