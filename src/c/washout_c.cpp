@@ -33,12 +33,10 @@ int from(washout::Status s) {
   return static_cast<int>(s);  // the enum's order is washout.h's codes 0-6
 }
 
-// The replay's tolerance on a frame time (replay::kStepJitterTolerance, relative).
-constexpr double kFrameTimeTolerance = 1e-3;
-
+// A frame's dt within the replay's jitter tolerance of the configured one.
 int sample_from(const washout_filter& f, const washout_input* in, washout::AircraftSampled& s) {
   if (in == nullptr || in->struct_size < sizeof(washout_input)) return WASHOUT_INVALID_ARGUMENT;
-  if (in->dt != 0.0 && !(std::abs(in->dt - f.dt) <= kFrameTimeTolerance * f.dt)) {
+  if (in->dt != 0.0 && !(std::abs(in->dt - f.dt) <= washout::replay::kStepJitterTolerance * f.dt)) {
     return WASHOUT_FRAME_TIME;
   }
   s.attitude = {in->attitude[0], in->attitude[1], in->attitude[2]};
