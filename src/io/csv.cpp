@@ -25,7 +25,9 @@ CsvReader::CsvReader(std::string path) : path_(std::move(path)), in_(path_, std:
   if (!read_line()) throw CsvError(path_, line_no_, 0, "empty file: no header row");
   header_line_ = line_no_;
   split();
-  for (std::string_view c : cells_) names_.emplace_back(c);
+  // JSBSim's socket stream starts with "<LABELS>,Time,…": the tag is not a column.
+  const std::size_t first = !cells_.empty() && cells_[0] == "<LABELS>" ? 1 : 0;
+  for (std::size_t i = first; i < cells_.size(); ++i) names_.emplace_back(cells_[i]);
 }
 
 bool CsvReader::read_line() {
@@ -38,18 +40,47 @@ bool CsvReader::read_line() {
   return false;
 }
 
-void CsvReader::split() {
-  cells_.clear();
-  std::string_view rest(line_);
+void split_cells(std::string_view line, std::vector<std::string_view>& cells) {
+  cells.clear();
+  std::string_view rest(line);
   while (true) {
     const std::size_t comma = rest.find(',');
     std::string_view cell = rest.substr(0, comma);
     while (!cell.empty() && cell.front() == ' ') cell.remove_prefix(1);
     while (!cell.empty() && cell.back() == ' ') cell.remove_suffix(1);
-    cells_.push_back(cell);
+    cells.push_back(cell);
     if (comma == std::string_view::npos) break;
     rest.remove_prefix(comma + 1);
   }
+}
+
+bool parse_number(std::string_view cell, double& value, bool& finite) {
+  const char* first = cell.data();
+  const char* last = first + cell.size();
+  if (!cell.empty() && *first == '+') ++first;
+  const auto [ptr, ec] = std::from_chars(first, last, value);
+  if (cell.empty() || ec == std::errc::invalid_argument || ptr != last) return false;
+  finite = ec != std::errc::result_out_of_range && std::isfinite(value);
+  return true;
+}
+
+double printed_resolution(std::string_view cell) {
+  const std::size_t e = cell.find_first_of("eE");
+  const std::string_view mantissa = cell.substr(0, e);
+  const std::size_t dot = mantissa.find('.');
+  int decimals = dot == std::string_view::npos ? 0 : static_cast<int>(mantissa.size() - dot - 1);
+  if (e != std::string_view::npos) {
+    double exponent = 0;
+    bool finite = false;
+    if (parse_number(cell.substr(e + 1), exponent, finite) && finite) {
+      decimals -= static_cast<int>(exponent);
+    }
+  }
+  return std::pow(10.0, -decimals);
+}
+
+void CsvReader::split() {
+  split_cells(line_, cells_);
 }
 
 std::optional<std::size_t> CsvReader::find_column(std::string_view name) const {
@@ -78,16 +109,13 @@ bool CsvReader::next() {
 double CsvReader::number(std::size_t column) const {
   const std::string_view cell = cells_.at(column);
   double v = 0.0;
-  const char* first = cell.data();
-  const char* last = first + cell.size();
-  if (!cell.empty() && *first == '+') ++first;
-  const auto [ptr, ec] = std::from_chars(first, last, v);
-  if (cell.empty() || ec == std::errc::invalid_argument || ptr != last) {
+  bool finite = false;
+  if (!parse_number(cell, v, finite)) {
     throw CsvError(
         path_, line_no_, column + 1,
         "'" + std::string(cell) + "' in column '" + names_[column] + "' is not a number");
   }
-  if (ec == std::errc::result_out_of_range || !std::isfinite(v)) {
+  if (!finite) {
     throw CsvError(path_, line_no_, column + 1,
                    "'" + std::string(cell) + "' in column '" + names_[column] + "' is not finite");
   }

@@ -27,11 +27,24 @@ class CsvError : public std::runtime_error {
   std::size_t line_, column_;
 };
 
+/// The cells of one CSV line, split at commas, each trimmed of spaces (JSBSim pads its
+/// socket output's numbers to a fixed width).  Views into `line`.
+void split_cells(std::string_view line, std::vector<std::string_view>& cells);
+
+/// `cell` as a number ('+' allowed, nothing else around it); false if it is not one.
+/// `finite` is false for an out-of-range value, NaN or ±Inf.
+[[nodiscard]] bool parse_number(std::string_view cell, double& value, bool& finite);
+
+/// The resolution a number was printed with: one unit in its last digit (0.0083333
+/// → 1e-7, 100.0083 → 1e-4, 1.5e-05 → 1e-6; an integer → 1).
+[[nodiscard]] double printed_resolution(std::string_view cell);
+
 /// Reads a CSV file row by row (streamed: one line in memory at a time).
 class CsvReader {
  public:
-  /// Opens the file and reads its header.  Throws CsvError if it cannot be opened, is
-  /// empty, or has no header.
+  /// Opens the file and reads its header (a first cell `<LABELS>`, as JSBSim's socket
+  /// output writes it, is not a column: a recorded stream reads as its CSV).  Throws CsvError if it
+  /// cannot be opened, is empty, or has no header.
   explicit CsvReader(std::string path);
 
   /// Index of the named column; throws CsvError (at the header line) if absent.
@@ -45,6 +58,8 @@ class CsvReader {
   /// The cell at `column` of the current row as a finite number; throws CsvError
   /// naming file, line and column if it is not a number or not finite.
   [[nodiscard]] double number(std::size_t column) const;
+  /// The text of the cell at `column` of the current row, trimmed.
+  [[nodiscard]] std::string_view cell(std::size_t column) const { return cells_.at(column); }
 
   [[nodiscard]] const std::vector<std::string>& names() const { return names_; }
   [[nodiscard]] const std::string& path() const { return path_; }

@@ -1,5 +1,6 @@
 #include "replay.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <memory>
@@ -8,27 +9,94 @@
 
 namespace washout::replay {
 
+FrameClock::Verdict FrameClock::next(double t, double resolution) {
+  if (!last_) {
+    last_ = t;
+    last_resolution_ = resolution;
+    steps_ = 0;
+    return Verdict::kFirst;
+  }
+  const double dt = t - *last_;
+  if (dt == 0.0) return Verdict::kDuplicate;
+  if (dt < 0.0) return Verdict::kLate;
+  const double n = std::round(dt / h_);
+  const double tolerance = kStepJitterTolerance * h_ + 0.5 * (resolution + last_resolution_);
+  if (n < 1.0 || std::abs(dt - n * h_) > tolerance) return Verdict::kOffStep;
+  last_ = t;
+  last_resolution_ = resolution;
+  steps_ = static_cast<long>(n);
+  return steps_ == 1 ? Verdict::kStep : Verdict::kGap;
+}
+
+std::optional<JsbsimColumns> JsbsimColumns::find(const std::vector<std::string>& names,
+                                                 std::string* missing) {
+  auto find_one = [&](const std::string& property) -> std::optional<std::size_t> {
+    std::string label = property.substr(property.rfind('/') + 1);
+    std::replace(label.begin(), label.end(), '_', ' ');
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      const std::string& n = names[i];
+      if (n == property || n == "/fdm/jsbsim/" + property || n == label) return i;
+    }
+    return std::nullopt;
+  };
+  JsbsimColumns c{};
+  const std::pair<std::size_t*, const char*> required[] = {
+      {&c.t, "Time"},
+      {&c.phi, "attitude/phi-rad"},
+      {&c.theta, "attitude/theta-rad"},
+      {&c.psi, "attitude/psi-rad"},
+      {&c.p, "velocities/p-rad_sec"},
+      {&c.q, "velocities/q-rad_sec"},
+      {&c.r, "velocities/r-rad_sec"},
+      {&c.ax, "accelerations/a-pilot-x-ft_sec2"},
+      {&c.ay, "accelerations/a-pilot-y-ft_sec2"},
+      {&c.az, "accelerations/a-pilot-z-ft_sec2"}};
+  for (const auto& [index, property] : required) {
+    const auto i = find_one(property);
+    if (!i) {
+      if (missing) *missing = property;
+      return std::nullopt;
+    }
+    *index = *i;
+  }
+  c.g = find_one("accelerations/gravity-ft_sec2");
+  return c;
+}
+
+std::size_t JsbsimColumns::last() const {
+  return std::max({t, phi, theta, psi, p, q, r, ax, ay, az, g.value_or(0)});
+}
+
+namespace {
+// The replay format's columns, in JsbsimColumns' places.
+JsbsimColumns columns_of(const io::CsvReader& csv, InputFormat format) {
+  if (format == InputFormat::kJsbsim) {
+    std::string missing;
+    const auto c = JsbsimColumns::find(csv.names(), &missing);
+    if (!c) (void)csv.column(missing);  // throws, naming the column
+    return *c;
+  }
+  JsbsimColumns c{};
+  c.t = csv.column("t");
+  c.phi = csv.column("phi");
+  c.theta = csv.column("theta");
+  c.psi = csv.column("psi");
+  c.ax = csv.column("ax");
+  c.ay = csv.column("ay");
+  c.az = csv.column("az");
+  c.p = csv.column("p");
+  c.q = csv.column("q");
+  c.r = csv.column("r");
+  return c;
+}
+}  // namespace
+
 FrameReader::FrameReader(const std::string& path, std::optional<double> step, InputFormat format)
-    : csv_(path),
-      format_(format),
-      c_t_(column("t", "Time")),
-      c_phi_(column("phi", "attitude/phi-rad")),
-      c_theta_(column("theta", "attitude/theta-rad")),
-      c_psi_(column("psi", "attitude/psi-rad")),
-      c_ax_(column("ax", "accelerations/a-pilot-x-ft_sec2")),
-      c_ay_(column("ay", "accelerations/a-pilot-y-ft_sec2")),
-      c_az_(column("az", "accelerations/a-pilot-z-ft_sec2")),
-      c_p_(column("p", "velocities/p-rad_sec")),
-      c_q_(column("q", "velocities/q-rad_sec")),
-      c_r_(column("r", "velocities/r-rad_sec")),
-      uniform_check_(!step.has_value()) {
+    : csv_(path), format_(format), c_(columns_of(csv_, format)), uniform_check_(!step.has_value()) {
   if (format_ == InputFormat::kReplay) {
     c_x_ = csv_.find_column("x");
     c_y_ = csv_.find_column("y");
     c_z_ = csv_.find_column("z");
-  } else {
-    c_g_ = csv_.find_column("accelerations/gravity-ft_sec2");
-    if (!c_g_) c_g_ = csv_.find_column("/fdm/jsbsim/accelerations/gravity-ft_sec2");
   }
   if (step) {
     if (!(std::isfinite(*step) && *step > 0)) {
@@ -40,50 +108,41 @@ FrameReader::FrameReader(const std::string& path, std::optional<double> step, In
   // The step is the input's: read the first two rows ahead.
   Frame first, second;
   if (!read(first)) throw io::CsvError(path, csv_.line(), 0, "no data rows");
+  const double first_resolution = io::printed_resolution(csv_.cell(c_.t));
   if (!read(second)) {
     throw io::CsvError(path, csv_.line(), 0, "one data row: give --h to set the step");
   }
   step_ = second.t - first.t;
+  clock_ = FrameClock(step_);
+  (void)clock_.next(first.t, first_resolution);
+  (void)clock_.next(second.t, io::printed_resolution(csv_.cell(c_.t)));
   pending_ = first;
   second_ = second;
-}
-
-// A column by its replay name, or for a JSBSim log by its property name, bare or under
-// /fdm/jsbsim/ (as JSBSim's CSV output writes it).
-std::size_t FrameReader::column(const char* replay_name, const char* jsbsim_name) const {
-  if (format_ == InputFormat::kReplay) return csv_.column(replay_name);
-  if (const auto c = csv_.find_column(jsbsim_name)) return *c;
-  if (const auto c = csv_.find_column(std::string("/fdm/jsbsim/") + jsbsim_name)) return *c;
-  return csv_.column(jsbsim_name);  // throws, naming the column
 }
 
 bool FrameReader::read(Frame& f) {
   if (!csv_.next()) return false;
   f.line = csv_.line();
-  f.t = csv_.number(c_t_);
-  if (last_t_) {
-    if (!(f.t > *last_t_)) {
-      throw io::CsvError(csv_.path(), f.line, c_t_ + 1, "time does not increase strictly");
-    }
-    if (uniform_check_ && step_ > 0 &&
-        std::abs((f.t - *last_t_) - step_) > kStepJitterTolerance * step_) {
-      throw io::CsvError(csv_.path(), f.line, c_t_ + 1,
-                         "time step " + io::format_double(f.t - *last_t_) + " differs from " +
-                             io::format_double(step_) +
-                             " by more than 0.1 %: the step is not uniform (give --h)");
-    }
+  f.t = csv_.number(c_.t);
+  if (last_t_ && !(f.t > *last_t_)) {
+    throw io::CsvError(csv_.path(), f.line, c_.t + 1, "time does not increase strictly");
+  }
+  if (uniform_check_ && clock_.h() > 0 &&
+      clock_.next(f.t, io::printed_resolution(csv_.cell(c_.t))) != FrameClock::Verdict::kStep) {
+    throw io::CsvError(csv_.path(), f.line, c_.t + 1,
+                       "time step " + io::format_double(f.t - *last_t_) + " differs from " +
+                           io::format_double(step_) +
+                           " by more than 0.1 % and the times' rounding: the step is not "
+                           "uniform (give --h)");
   }
   last_t_ = f.t;
-  const Vector3d euler(csv_.number(c_phi_), csv_.number(c_theta_), csv_.number(c_psi_));
-  const Vector3d accel(csv_.number(c_ax_), csv_.number(c_ay_), csv_.number(c_az_));
-  const Vector3d omega(csv_.number(c_p_), csv_.number(c_q_), csv_.number(c_r_));
+  auto number = [this](std::size_t i) { return csv_.number(i); };
   if (format_ == InputFormat::kJsbsim) {
-    const double g = c_g_ ? csv_.number(*c_g_) : hosts::kStandardGravity;
-    f.sample = hosts::sample_from_jsbsim(euler, omega, accel, g);
+    f.sample = c_.sample(number);
   } else {
-    f.sample.attitude = {euler.x(), euler.y(), euler.z()};
-    f.sample.accel = accel;
-    f.sample.omega = omega;
+    f.sample.attitude = {number(c_.phi), number(c_.theta), number(c_.psi)};
+    f.sample.accel = Vector3d(number(c_.ax), number(c_.ay), number(c_.az));
+    f.sample.omega = Vector3d(number(c_.p), number(c_.q), number(c_.r));
   }
   if (c_x_ && c_y_ && c_z_) {
     f.position = Vector3d(csv_.number(*c_x_), csv_.number(*c_y_), csv_.number(*c_z_));
@@ -221,116 +280,214 @@ int count_false(const Vector3d& cab, const Vector3d& aircraft, const Vector3d& t
   return n;
 }
 
-// The replay loop for any law: the one pipeline, engaged on the first frame and
-// stepped on every frame, the first included.
-template <class Law>
-Summary run(Law law, const std::function<bool(Frame&)>& next, const Parameters& p, RowSink* sink,
-            const std::string& source, const std::optional<Machine>& machine) {
-  Pipeline<Law> pipe =
-      machine ? Pipeline<Law>(std::move(law), *machine) : Pipeline<Law>::unlimited(std::move(law));
-  const Vector3d d(p.d_x, p.d_y, p.d_z);
+}  // namespace
+
+// One run of the one pipeline for any law: its measures and rows.
+struct Session::Impl {
+  virtual ~Impl() = default;
+  virtual void frame(const Frame& f) = 0;
+  virtual Status freeze() = 0;
+  virtual Status resume() = 0;
+  virtual Status park() = 0;
+  virtual Status idle() = 0;
+  [[nodiscard]] virtual const Command& command() const = 0;
+  [[nodiscard]] virtual double h() const = 0;
+  [[nodiscard]] virtual Summary finish() const = 0;
   Summary s;
-  if (machine) {
-    s.machine = machine->name;
-    s.machine_kind = machine->kind;
-    s.hexapod = machine->hexapod;
+};
+
+namespace {
+
+template <class Law>
+class Run final : public Session::Impl {
+ public:
+  Run(Law law, const Parameters& p, RowSink* sink, std::string source,
+      const std::optional<Machine>& machine)
+      : pipe_(machine ? Pipeline<Law>(std::move(law), *machine)
+                      : Pipeline<Law>::unlimited(std::move(law))),
+        p_(p),
+        d_(p.d_x, p.d_y, p.d_z),
+        sink_(sink),
+        source_(std::move(source)),
+        machine_(machine) {
+    if (machine) {
+      s.machine = machine->name;
+      s.machine_kind = machine->kind;
+      s.hexapod = machine->hexapod;
+    }
   }
-  Vector3d sum_beta = Vector3d::Zero(), sum_omega = Vector3d::Zero();
-  Correlation c_beta, c_omega;
-  Frame f;
-  bool header_written = false;
-  std::array<double, 64> values{};  // one output row (column_names has at most 59)
-  while (next(f)) {
-    if (s.rows == 0) {
-      const Status st = pipe.engage(f.sample);
+
+  // Engaged on the first frame (and on the first after a park), then stepped on every
+  // frame, the engaging one included.
+  void frame(const Frame& f) override {
+    if (pipe_.state() == MachineState::kParked) {
+      const Status st = pipe_.engage(f.sample);
       if (st != Status::kOk) {
-        throw ReplayError(source + ":" + std::to_string(f.line) +
+        throw ReplayError(source_ + ":" + std::to_string(f.line) +
                           ": engage refused: " + std::string(to_string(st)));
       }
     }
-    const Status st = pipe.step(f.sample);
+    const Status st = pipe_.step(f.sample);
     if (st != Status::kOk) {
-      throw ReplayError(source + ":" + std::to_string(f.line) + ": step at t = " +
+      throw ReplayError(source_ + ":" + std::to_string(f.line) + ": step at t = " +
                         io::format_double(f.t) + " refused: " + std::string(to_string(st)));
     }
-    const StepOutputd& o = pipe.law().output();
-    const Command& c = pipe.command();
+    record(f);
+  }
+
+  Status freeze() override { return pipe_.freeze(); }
+  Status resume() override { return pipe_.resume(); }
+  Status park() override { return pipe_.park(); }
+  Status idle() override { return pipe_.idle(); }
+  [[nodiscard]] const Command& command() const override { return pipe_.command(); }
+  [[nodiscard]] double h() const override { return pipe_.h(); }
+
+  [[nodiscard]] Summary finish() const override {
+    Summary r = s;
+    if (r.rows > 0) {
+      const double n = static_cast<double>(r.rows);
+      r.rms_beta = (sum_beta_ / n).cwiseSqrt();
+      r.rms_omega = (sum_omega_ / n).cwiseSqrt();
+      r.corr_beta = c_beta_.result(n);
+      r.corr_omega = c_omega_.result(n);
+    }
+    return r;
+  }
+
+ private:
+  void record(const Frame& f) {
+    const StepOutputd& o = pipe_.law().output();
+    const Command& c = pipe_.command();
     // Every measure is of the commanded motion (after the limits), at the sample's time.
     const SensedMotion<double>& cab = c.cab_sensed;
     const Vector3d beta_err = cab.beta - o.aircraft.beta;
     const Vector3d omega_err = cab.omega - o.aircraft.omega;
     const PerformanceIntegrand<double> pi =
         performance_integrand(beta_err, o.aircraft.beta, omega_err, o.aircraft.omega,
-                              c.head.position, d, p.k, p.eps, p.K_beta, p.K_omega);
+                              c.head.position, d_, p_.k, p_.eps, p_.K_beta, p_.K_omega);
     ++s.rows;
     s.limited_rows += c.limited != 0 ? 1 : 0;
     s.peak = s.peak.cwiseMax(c.head.position.cwiseAbs());
-    if (machine && machine->kind == MachineKind::kHexapod) {
+    if (machine_ && machine_->kind == MachineKind::kHexapod) {
       s.leg_min = std::min(s.leg_min, c.actuators.minCoeff());
       s.leg_max = std::max(s.leg_max, c.actuators.maxCoeff());
     }
-    sum_beta += beta_err.cwiseAbs2();
-    sum_omega += omega_err.cwiseAbs2();
+    sum_beta_ += beta_err.cwiseAbs2();
+    sum_omega_ += omega_err.cwiseAbs2();
     s.peak_beta = s.peak_beta.cwiseMax(beta_err.cwiseAbs());
     s.peak_omega = s.peak_omega.cwiseMax(omega_err.cwiseAbs());
-    c_beta.add(cab.beta, o.aircraft.beta);
-    c_omega.add(cab.omega, o.aircraft.omega);
+    c_beta_.add(cab.beta, o.aircraft.beta);
+    c_omega_.add(cab.omega, o.aircraft.omega);
     const int false_beta =
         count_false(cab.beta, o.aircraft.beta, kSpecificForceThreshold, s.false_beta);
     const int false_omega =
         count_false(cab.omega, o.aircraft.omega, kAngularRateThreshold, s.false_omega);
-    s.S += pi.total * p.h;
+    s.S += pi.total * p_.h;
     s.S_incomplete += pi.complete ? 0 : 1;
-    if (sink) {
-      if (!header_written) {
-        sink->columns(column_names(f.position.has_value(), machine ? &*machine : nullptr));
-        header_written = true;
-      }
-      std::size_t k = 0;
-      auto put = [&](const Vector3d& v) {
-        for (int i = 0; i < 3; ++i) values[k++] = v[i];
-      };
-      values[k++] = f.t;
-      put(c.head.position);
-      put(c.head.attitude.vector());
-      put(c.velocity);
-      put(cab.beta);
-      put(o.aircraft.beta);
-      put(cab.omega);
-      put(o.aircraft.omega);
-      put(gimbal_from_conventional(f.sample.attitude).vector());  // λ_A, eq. (2.4)
-      put(o.a);
-      put(o.u);
-      put(o.cab.gamma);
-      values[k++] = pi.M_beta ? *pi.M_beta : std::nan("");
-      values[k++] = pi.M_omega ? *pi.M_omega : std::nan("");
-      values[k++] = pi.L;
-      values[k++] = pi.total;
-      values[k++] = false_beta;
-      values[k++] = false_omega;
-      if (f.position) put(*f.position);
-      if (machine) {
-        put(c.law.position);
-        put(c.law.attitude.vector());
-        values[k++] = c.limited != 0 ? 1 : 0;
-        if (machine->kind == MachineKind::kHexapod) {
-          for (int i = 0; i < 6; ++i) values[k++] = c.actuators[i];
-        }
-      }
-      sink->row(values.data());
+    if (!sink_) return;
+    if (!header_written_) {
+      sink_->columns(column_names(f.position.has_value(), machine_ ? &*machine_ : nullptr));
+      header_written_ = true;
     }
+    std::size_t k = 0;
+    auto put = [&](const Vector3d& v) {
+      for (int i = 0; i < 3; ++i) values_[k++] = v[i];
+    };
+    values_[k++] = f.t;
+    put(c.head.position);
+    put(c.head.attitude.vector());
+    put(c.velocity);
+    put(cab.beta);
+    put(o.aircraft.beta);
+    put(cab.omega);
+    put(o.aircraft.omega);
+    put(gimbal_from_conventional(f.sample.attitude).vector());  // λ_A, eq. (2.4)
+    put(o.a);
+    put(o.u);
+    put(o.cab.gamma);
+    values_[k++] = pi.M_beta ? *pi.M_beta : std::nan("");
+    values_[k++] = pi.M_omega ? *pi.M_omega : std::nan("");
+    values_[k++] = pi.L;
+    values_[k++] = pi.total;
+    values_[k++] = false_beta;
+    values_[k++] = false_omega;
+    if (f.position) put(*f.position);
+    if (machine_) {
+      put(c.law.position);
+      put(c.law.attitude.vector());
+      values_[k++] = c.limited != 0 ? 1 : 0;
+      if (machine_->kind == MachineKind::kHexapod) {
+        for (int i = 0; i < 6; ++i) values_[k++] = c.actuators[i];
+      }
+    }
+    sink_->row(values_.data());
   }
-  if (s.rows > 0) {
-    const double n = static_cast<double>(s.rows);
-    s.rms_beta = (sum_beta / n).cwiseSqrt();
-    s.rms_omega = (sum_omega / n).cwiseSqrt();
-    s.corr_beta = c_beta.result(n);
-    s.corr_omega = c_omega.result(n);
-  }
-  return s;
+
+  Pipeline<Law> pipe_;
+  Parameters p_;
+  Vector3d d_;
+  RowSink* sink_;
+  std::string source_;
+  std::optional<Machine> machine_;
+  Vector3d sum_beta_ = Vector3d::Zero(), sum_omega_ = Vector3d::Zero();
+  Correlation c_beta_, c_omega_;
+  bool header_written_ = false;
+  std::array<double, 64> values_{};  // one output row (column_names has at most 59)
+};
+
+template <class Law>
+Summary run(Law law, const std::function<bool(Frame&)>& next, const Parameters& p, RowSink* sink,
+            const std::string& source, const std::optional<Machine>& machine) {
+  Run<Law> r(std::move(law), p, sink, source, machine);
+  Frame f;
+  while (next(f)) r.frame(f);
+  return r.finish();
 }
 
 }  // namespace
+
+Session::Session(const Parameters& p, const std::optional<Machine>& machine, RowSink* sink,
+                 std::string source)
+    : impl_(std::make_unique<Run<Stepperd>>(Stepperd(p), p, sink, std::move(source), machine)) {}
+
+Session::Session(const ClassicalParameters& c, Parameters index,
+                 const std::optional<Machine>& machine, RowSink* sink, std::string source) {
+  index.h = c.h;
+  impl_ = std::make_unique<Run<ClassicalStepper>>(ClassicalStepper(c), index, sink,
+                                                  std::move(source), machine);
+}
+
+Session::~Session() = default;
+Session::Session(Session&&) noexcept = default;
+Session& Session::operator=(Session&&) noexcept = default;
+
+void Session::frame(const Frame& f) {
+  impl_->frame(f);
+}
+Status Session::freeze() {
+  return impl_->freeze();
+}
+Status Session::resume() {
+  return impl_->resume();
+}
+Status Session::park() {
+  return impl_->park();
+}
+Status Session::idle() {
+  return impl_->idle();
+}
+MachineState Session::state() const {
+  return impl_->command().state;
+}
+const Command& Session::command() const {
+  return impl_->command();
+}
+double Session::h() const {
+  return impl_->h();
+}
+Summary Session::summary() const {
+  return impl_->finish();
+}
 
 Summary replay(const std::function<bool(Frame&)>& next, const Parameters& p, RowSink* sink,
                const std::string& source, const std::optional<Machine>& machine) {
@@ -348,7 +505,7 @@ Summary replay_classical(const std::function<bool(Frame&)>& next, const Classica
                          const Parameters& index, RowSink* sink, const std::string& source,
                          const std::optional<Machine>& machine) {
   Parameters p = index;
-  p.h = c.h;
+  p.h = c.h;  // S integrates over the classical's step
   return run(ClassicalStepper(c), next, p, sink, source, machine);
 }
 

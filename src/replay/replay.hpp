@@ -6,6 +6,7 @@
 
 #include <functional>
 #include <iosfwd>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -36,13 +37,70 @@ enum class InputFormat {
   kJsbsim,
 };
 
-/// How far a frame time may stray from the step, relative: real logs print their time
-/// rounded (JSBSim's 120 Hz steps read 0.0083333329 and 0.0083333334).
+/// How far a frame time may stray from the step, relative, beyond the rounding of the
+/// printed times: real logs print their time rounded (JSBSim's CSV file at 120 Hz reads
+/// 0.0083333329 and 0.0083333334; its socket stream prints 7 digits, 100.0083).
 inline constexpr double kStepJitterTolerance = 1e-3;
 
+/// The frame-time rule every front end applies (file replays, the C interface, the live
+/// bridge): a frame is one step after the previous one if its time differs from the
+/// previous frame's plus h by at most kStepJitterTolerance·h plus the rounding of both
+/// printed times (half a unit in the last digit of each).
+class FrameClock {
+ public:
+  enum class Verdict {
+    kFirst,      ///< the first frame
+    kStep,       ///< one step after the last frame
+    kDuplicate,  ///< the same time as the last frame
+    kLate,       ///< earlier than the last frame
+    kGap,        ///< later by `steps()` ≥ 2 steps (frames were lost)
+    kOffStep,    ///< later, but not by a whole number of steps
+  };
+  explicit FrameClock(double h) : h_(h) {}
+  /// Classifies a frame at time t, printed with `resolution` (io::printed_resolution; 0
+  /// for a binary time), and, unless kDuplicate, kLate or kOffStep, takes it as the last.
+  Verdict next(double t, double resolution = 0.0);
+  /// The number of steps the last kStep or kGap frame is after the one before it.
+  [[nodiscard]] long steps() const { return steps_; }
+  [[nodiscard]] double h() const { return h_; }
+  /// The time of the last frame taken.
+  [[nodiscard]] std::optional<double> last() const { return last_; }
+  /// Forgets the last frame (the next is kFirst): a host that repositioned.
+  void reset() { last_.reset(); }
+
+ private:
+  double h_;
+  std::optional<double> last_;
+  double last_resolution_ = 0.0;
+  long steps_ = 0;
+};
+
+/// Where the signals a JSBSim frame needs are among a header's names, each found as its
+/// property name (attitude/phi-rad), under /fdm/jsbsim/ (JSBSim's CSV file) or as its
+/// socket label (the last component, '_' written ' ': phi-rad, p-rad sec): Time,
+/// attitude/{phi,theta,psi}-rad, velocities/{p,q,r}-rad_sec,
+/// accelerations/a-pilot-{x,y,z}-ft_sec2 and, if present, accelerations/gravity-ft_sec2.
+struct JsbsimColumns {
+  std::size_t t, phi, theta, psi, p, q, r, ax, ay, az;
+  std::optional<std::size_t> g;  ///< absent: the standard gravity (hosts::kStandardGravity)
+  /// The columns in `names`; std::nullopt with the first property missing in `missing`.
+  [[nodiscard]] static std::optional<JsbsimColumns> find(const std::vector<std::string>& names,
+                                                         std::string* missing = nullptr);
+  /// The sample of a row whose cell `i` is `number(i)` (hosts::sample_from_jsbsim).
+  template <class Number>
+  [[nodiscard]] AircraftSampled sample(Number&& number) const {
+    const double gravity = g ? number(*g) : hosts::kStandardGravity;
+    return hosts::sample_from_jsbsim(Vector3d(number(phi), number(theta), number(psi)),
+                                     Vector3d(number(p), number(q), number(r)),
+                                     Vector3d(number(ax), number(ay), number(az)), gravity);
+  }
+  /// The largest index used, so a row must have more cells than this.
+  [[nodiscard]] std::size_t last() const;
+};
+
 /// Streams frames from a CSV file (extra columns ignored).  Checks that t increases
-/// strictly and, when no step is given, that every step is the first one within
-/// kStepJitterTolerance; every error names file, line and column.
+/// strictly and, when no step is given, that every frame is one step after the last by
+/// the FrameClock rule; every error names file, line and column.
 class FrameReader {
  public:
   FrameReader(const std::string& path, std::optional<double> step,
@@ -51,22 +109,22 @@ class FrameReader {
   [[nodiscard]] double step() const { return step_; }
   /// True if a JSBSim log had no gravity column (the standard gravity was used).
   [[nodiscard]] bool standard_gravity_assumed() const {
-    return !c_g_ && format_ == InputFormat::kJsbsim;
+    return !c_.g && format_ == InputFormat::kJsbsim;
   }
   /// Next frame; false at the end of the file.  Throws io::CsvError.
   bool next(Frame& f);
 
  private:
   bool read(Frame& f);
-  [[nodiscard]] std::size_t column(const char* replay_name, const char* jsbsim_name) const;
   io::CsvReader csv_;
   InputFormat format_;
-  std::size_t c_t_, c_phi_, c_theta_, c_psi_, c_ax_, c_ay_, c_az_, c_p_, c_q_, c_r_;
-  std::optional<std::size_t> c_x_, c_y_, c_z_, c_g_;
+  JsbsimColumns c_;  // the replay format's columns in the same places
+  std::optional<std::size_t> c_x_, c_y_, c_z_;
   bool uniform_check_;
   double step_ = 0.0;
   std::optional<Frame> pending_, second_;
   std::optional<double> last_t_;
+  FrameClock clock_{0.0};
 };
 
 /// Every frame of a file, for replays that run many times (report, fit, sweep).
@@ -149,6 +207,40 @@ class CsvSink : public RowSink {
  private:
   std::ostream& os_;
   std::size_t n_ = 0;
+};
+
+/// One replay pushed a frame at a time: the loop `replay` runs, and the live bridge's.
+/// The pipeline is engaged on the first frame (and on the first after it parked) and
+/// stepped on every frame, the engaging one included; each frame's row goes to the sink.
+class Session {
+ public:
+  /// The quasi-optimum with parameters p (whose h is the step).
+  Session(const Parameters& p, const std::optional<Machine>& machine, RowSink* sink,
+          std::string source = "input");
+  /// The classical washout; `index` supplies the weights and d of the index S.
+  Session(const ClassicalParameters& c, Parameters index, const std::optional<Machine>& machine,
+          RowSink* sink, std::string source = "input");
+  ~Session();
+  Session(Session&&) noexcept;
+  Session& operator=(Session&&) noexcept;
+
+  /// Engages if parked, steps on f and records its row.  Throws ReplayError if refused.
+  void frame(const Frame& f);
+  /// The pipeline's transitions (pipeline.hpp): a host's pause, its end, its silence.
+  Status freeze();
+  Status resume();
+  Status park();
+  Status idle();
+  [[nodiscard]] MachineState state() const;
+  [[nodiscard]] const Command& command() const;
+  [[nodiscard]] double h() const;
+  /// The measures of every frame so far.
+  [[nodiscard]] Summary summary() const;
+
+  struct Impl;
+
+ private:
+  std::unique_ptr<Impl> impl_;
 };
 
 /// Replays frames given by `next` (false at the end) with parameters p (whose h is the
