@@ -46,11 +46,17 @@ target_link_libraries(washout_replay PUBLIC washout::washout washout_io washout_
                       PRIVATE nlohmann_json::nlohmann_json)
 washout_add_warnings(washout_replay)
 
+# The live bridge: UDP in from a host, UDP out to the platform (POSIX sockets).
+add_library(washout_live STATIC live/live.cpp)
+target_include_directories(washout_live PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/live)
+target_link_libraries(washout_live PUBLIC washout_replay)
+washout_add_warnings(washout_live)
+
 # The command-line tool.
 add_executable(washout-cli cli/main.cpp)
 set_target_properties(washout-cli PROPERTIES OUTPUT_NAME washout)
 find_package(Threads REQUIRED)
-target_link_libraries(washout-cli PRIVATE washout_replay CLI11::CLI11 Threads::Threads)
+target_link_libraries(washout-cli PRIVATE washout_replay washout_live CLI11::CLI11 Threads::Threads)
 target_compile_definitions(washout-cli PRIVATE
   WASHOUT_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools" WASHOUT_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 washout_add_warnings(washout-cli)

@@ -6,6 +6,8 @@
 //   washout report [--out DIR] [--data DIR] [--limit FT] [--no-figures] [--only PRESET]
 //   washout compare [--out DIR] [--data DIR] [--limit FT] [--no-figures]
 //   washout sweep INPUT.csv... -o SUMMARY.csv [--preset NAME] --vary NAME=VALUES... [--threads N]
+//   washout live --listen HOST:PORT --format jsbsim|flightgear --machine NAME|FILE [--send
+//                HOST:PORT] [--rate HZ] [--log FILE.csv] [--idle-timeout S] [parameter options]
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -24,6 +26,7 @@
 #include <vector>
 
 #include "csv.hpp"
+#include "live.hpp"
 #include "machine_file.hpp"
 #include "replay.hpp"
 
@@ -120,9 +123,10 @@ struct ParameterOptions : washout::replay::ParameterChoices {
   std::optional<double> h;
   std::string machine;
 
-  void add_to(CLI::App& app) {
+  // `with_format`: --format replay|jsbsim (the live bridge has its own --format).
+  void add_to(CLI::App& app, bool with_format = true) {
     add_machine_option(app, machine);
-    add_format_option(app, format);
+    if (with_format) add_format_option(app, format);
     app.add_option("--preset", preset,
                    "a row of Tables 3.2-3.4, e.g. tracking-case2-T40, or a stabilised one, e.g. "
                    "tracking-case2-stable (washout presets)")
@@ -709,6 +713,53 @@ int cmd_report(const std::string& out_dir, std::string data_dir, double limit, b
   return 0;
 }
 
+// The live bridge (src/live): the host's frames over UDP through the one pipeline, the
+// platform's commands out at its rate; counts and latency printed at the end.
+int cmd_live(const washout::live::Options& options, const washout::live::Endpoints& endpoints,
+             const ParameterOptions& po, const std::string& log_path, const std::string& algorithm,
+             const ClassicalOptions& classical) {
+  const std::optional<washout::Machine> machine = load_machine(po.machine);
+  // Checked now, at a nominal step, so that a bad option fails before any frame.
+  (void)po.resolve(options.h.value_or(1.0 / 120.0), algorithm != "classical");
+  auto factory = [&](double h, washout::replay::RowSink* sink) {
+    if (algorithm == "classical") {
+      const Parameters index = po.resolve(h, /*law_needed=*/false);
+      washout::ClassicalParameters c = po.classical(index);
+      classical.apply(c);
+      return washout::replay::Session(c, index, machine, sink, "live");
+    }
+    return washout::replay::Session(po.resolve(h), machine, sink, "live");
+  };
+  std::ofstream log_file;
+  std::optional<washout::replay::CsvSink> log;
+  if (!log_path.empty()) {
+    log_file.open(log_path, std::ios::binary | std::ios::trunc);
+    if (!log_file) throw std::runtime_error("--log " + log_path + ": cannot open");
+    log.emplace(log_file);
+  }
+  washout::live::Bridge bridge(options, factory, log ? &*log : nullptr, &std::cerr);
+  std::fprintf(stderr, "washout live: listening on %s (%s), machine %s, %g Hz to %s\n",
+               endpoints.listen.c_str(),
+               options.format == washout::live::HostFormat::kJsbsim ? "jsbsim" : "flightgear",
+               machine->name.c_str(), options.rate,
+               endpoints.send.empty() ? "nowhere (no --send)" : endpoints.send.c_str());
+  washout::live::run(bridge, options, endpoints);
+  log_file.flush();
+  const washout::live::Counts& n = bridge.counts();
+  std::printf(
+      "datagrams %zu: frames %zu, labels %zu, garbage %zu, truncated %zu, unlabelled %zu, "
+      "duplicate %zu, late %zu, paused %zu, ignored %zu (of the frames: off-step %zu, refused "
+      "%zu); lost %zu; frame-rate changes %zu; watchdog parks %zu; commands sent %zu\n",
+      n.datagrams, n.frames, n.labels, n.garbage, n.truncated, n.unlabelled, n.duplicate, n.late,
+      n.paused, n.ignored, n.off_step, n.refused, n.lost, n.rate_changes, n.watchdog_parks, n.commands);
+  const washout::live::Percentiles l = washout::live::percentiles(bridge.latencies());
+  std::printf("latency, frame received to command sent: p50 %.3f ms, p99 %.3f ms, max %.3f ms "
+              "(%zu frames; the command waits for the platform's tick)\n",
+              1e3 * l.p50, 1e3 * l.p99, 1e3 * l.max, bridge.latencies().size());
+  if (!log_path.empty()) std::printf("wrote %s\n", log_path.c_str());
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -788,6 +839,38 @@ int main(int argc, char** argv) {
   sweep->add_option("--threads", threads, "worker threads (default: all cores)");
   sweep_po.add_to(*sweep);
 
+  CLI::App* live = app.add_subcommand(
+      "live", "the live bridge: a host's frames over UDP in, the platform's commands out");
+  washout::live::Options live_options;
+  washout::live::Endpoints endpoints;
+  ParameterOptions live_po;
+  std::string live_format, live_log, live_algorithm = "quasi-optimum", platform_format = "csv";
+  ClassicalOptions live_classical;
+  live->add_option("--listen", endpoints.listen, "HOST:PORT the host's frames arrive at")
+      ->required();
+  live->add_option("--format", live_format,
+                   "jsbsim (its socket output, columns by the <LABELS> line) or flightgear (its "
+                   "generic protocol with data/flightgear/washout.xml)")
+      ->required()
+      ->check(CLI::IsMember({"jsbsim", "flightgear"}));
+  live->add_option("--send", endpoints.send, "HOST:PORT the platform's commands go to");
+  live->add_option("--rate", live_options.rate, "platform packets per second (default 60)")
+      ->check(CLI::PositiveNumber);
+  live->add_option("--platform-format", platform_format,
+                   "csv (text) or binary (little-endian, docs/hosts.md)")
+      ->check(CLI::IsMember({"csv", "binary"}));
+  live->add_option("--log", live_log, "CSV of every frame stepped (the replay's columns)");
+  live->add_option("--idle-timeout", live_options.idle_timeout,
+                   "end the run, parked, after S seconds without a frame")
+      ->check(CLI::PositiveNumber);
+  live->add_option("--watchdog", live_options.watchdog,
+                   "park when the host is silent for S seconds (default 0.5)")
+      ->check(CLI::PositiveNumber);
+  live->add_option("--algorithm", live_algorithm, "quasi-optimum (default) or classical")
+      ->check(CLI::IsMember({"quasi-optimum", "classical"}));
+  live_classical.add_to(*live);
+  live_po.add_to(*live, /*with_format=*/false);
+
   CLI11_PARSE(app, argc, argv);
   try {
     if (replay->parsed()) {
@@ -798,6 +881,15 @@ int main(int argc, char** argv) {
     if (machines->parsed()) return cmd_machines(machines_dir);
     if (convert->parsed()) return cmd_convert(convert_in, convert_out, convert_format);
     if (sweep->parsed()) return cmd_sweep(sweep_inputs, sweep_out, sweep_po, vary, threads);
+    if (live->parsed()) {
+      if (live_po.machine.empty()) throw CLI::RequiredError("--machine (the live bridge drives one)");
+      live_options.format = live_format == "jsbsim" ? washout::live::HostFormat::kJsbsim
+                                                    : washout::live::HostFormat::kFlightgear;
+      live_options.platform = platform_format == "binary" ? washout::live::PlatformFormat::kBinary
+                                                          : washout::live::PlatformFormat::kCsv;
+      live_options.h = live_po.h;
+      return cmd_live(live_options, endpoints, live_po, live_log, live_algorithm, live_classical);
+    }
     if (compare->parsed())
       return cmd_compare(compare_out, data_dir, limit, !compare_no_figures, compare_machine);
     return cmd_presets();

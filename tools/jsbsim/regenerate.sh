@@ -11,6 +11,7 @@ cli="${1:-$here/../../build/release/src/washout}"
 out="${2:-$here/../../data/jsbsim}"
 fg=/usr/share/games/flightgear/Aircraft
 jsbsim=/usr/games/JSBSim
+port="${WASHOUT_RECORD_PORT:-5521}"
 [ -x "$jsbsim" ] && [ -d "$fg/c172p" ] || { echo "needs Debian's flightgear package (JSBSim, c172p)" >&2; exit 2; }
 root="$(mktemp -d)"
 trap '[ -n "${KEEP_ROOT:-}" ] || rm -rf "$root"' EXIT; echo "root $root" >&2
@@ -25,8 +26,19 @@ for script in "$here"/scripts/*.xml; do
   name="$(basename "$script" .xml)"
   cp "$script" "$root/scripts/"
   sed "s|OUTPUT_NAME|$name.csv|" "$here/output.xml" > "$root/output-$name.xml"
-  (cd "$root" && "$jsbsim" --root=. --script="scripts/$name.xml" --logdirectivefile="output-$name.xml" \
+  directives=(--logdirectivefile="output-$name.xml")
+  recorder=
+  if [ "$name" = steep-turn ]; then
+    # The same run also streams over UDP, recorded as the host sent it: the live
+    # bridge's test data (tests/live_loopback.sh).
+    sed "s|PORT|$port|" "$here/socket.xml" > "$root/socket.xml"
+    directives+=(--logdirectivefile=socket.xml)
+    "$here/../udp/record.py" "127.0.0.1:$port" "$out/$name.udp.txt" --idle 3 & recorder=$!
+    sleep 0.5
+  fi
+  (cd "$root" && "$jsbsim" --root=. --script="scripts/$name.xml" "${directives[@]}" \
      --nohighlight > "$name.log" 2>&1) || { tail -5 "$root/$name.log" >&2; exit 1; }
+  [ -z "$recorder" ] || wait "$recorder"
   cp "$root/$name.csv" "$out/$name.jsbsim.csv"
   "$cli" convert "$out/$name.jsbsim.csv" --format jsbsim -o "$out/$name.replay.csv"
   echo "$name: $(($(wc -l < "$out/$name.jsbsim.csv") - 1)) frames"

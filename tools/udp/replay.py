@@ -1,0 +1,37 @@
+#!/usr/bin/env python3
+"""Sends a recorded stream (tools/udp/record.py: one datagram per line) to HOST:PORT.
+
+    tools/udp/replay.py IN.txt HOST:PORT [--rate HZ] [--skip N] [--stop-after N]
+
+At HZ datagrams per second (default 120, a JSBSim stream's own rate; faster replays a
+flight in less time, and the bridge's log does not change, as it runs on the host's
+frame times).  Python's standard library only.
+"""
+import argparse
+import socket
+import time
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("input")
+    ap.add_argument("send", help="HOST:PORT")
+    ap.add_argument("--rate", type=float, default=120.0)
+    ap.add_argument("--stop-after", type=int, default=0, help="send only the first N datagrams")
+    a = ap.parse_args()
+    host, port = a.send.rsplit(":", 1)
+    s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+    with open(a.input, "rb") as f:
+        lines = f.readlines()
+    if a.stop_after > 0:
+        lines = lines[: a.stop_after]
+    start = time.monotonic()
+    for i, line in enumerate(lines):
+        due = start + i / a.rate
+        while (now := time.monotonic()) < due:
+            time.sleep(min(due - now, 0.01))
+        s.sendto(line, (host, int(port)))
+
+
+if __name__ == "__main__":
+    main()
