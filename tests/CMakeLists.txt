@@ -56,6 +56,9 @@ target_compile_definitions(replay_test PRIVATE WASHOUT_DATA_DIR="${PROJECT_SOURC
 washout_add_warnings(replay_test)
 gtest_discover_tests(replay_test DISCOVERY_TIMEOUT 60)
 
+# The live bridge's logic, on a recorded JSBSim stream.
+washout_add_data_test(live_test washout_live)
+
 set(cli_dir ${CMAKE_CURRENT_BINARY_DIR}/cli)
 file(MAKE_DIRECTORY ${cli_dir})
 file(WRITE ${cli_dir}/bad_cell.csv "t,phi,theta,psi,ax,ay,az,p,q,r\n0,0,0,0,1,0,0,0,0,0\n0.05,0,x,0,1,0,0,0,0,0\n")
