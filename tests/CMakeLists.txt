@@ -58,6 +58,11 @@ gtest_discover_tests(replay_test DISCOVERY_TIMEOUT 60)
 
 # The live bridge's logic, on a recorded JSBSim stream.
 washout_add_data_test(live_test washout_live)
+# The same over UDP sockets on loopback: the CLI, tools/udp/replay.py (any python3).
+add_test(NAME Live.LoopbackStreamIsTheOfflineReplay
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/live_loopback.sh $<TARGET_FILE:washout-cli>
+                 ${PROJECT_SOURCE_DIR}/data ${PROJECT_SOURCE_DIR}/tools)
+set_tests_properties(Live.LoopbackStreamIsTheOfflineReplay PROPERTIES RUN_SERIAL TRUE TIMEOUT 120)
 
 set(cli_dir ${CMAKE_CURRENT_BINARY_DIR}/cli)
 file(MAKE_DIRECTORY ${cli_dir})

@@ -1,0 +1,60 @@
+#!/usr/bin/env bash
+# The live bridge over real UDP sockets on loopback, fed by the JSBSim stream recorded
+# from a real run (data/jsbsim/steep-turn.udp.txt) through tools/udp/replay.py:
+#   1. its log equals `washout replay --format jsbsim` of the same stream, to the byte;
+#   2. random datagrams among the frames are counted and change nothing;
+#   3. when the stream stops mid-flight the watchdog parks the machine;
+#   4. SIGINT parks, then the bridge exits 0.
+# Usage: live_loopback.sh WASHOUT_CLI DATA_DIR TOOLS_DIR
+set -euo pipefail
+cli=$1 data=$2 tools=$3
+stream="$data/jsbsim/steep-turn.udp.txt"
+dir=$(mktemp -d)
+trap 'rm -rf "$dir"' EXIT
+port=$((20000 + $$ % 20000))
+args=(--format jsbsim --machine report-gantry --preset landing-case1-stable --rate 60)
+
+"$cli" replay "$stream" --format jsbsim --machine report-gantry --preset landing-case1-stable \
+  -o "$dir/offline.csv" > /dev/null
+
+live() {  # live NAME [options...]: the bridge in the background, its pid in $pid
+  local name=$1; shift
+  "$cli" live --listen "127.0.0.1:$port" "${args[@]}" --log "$dir/$name.csv" "$@" \
+    > "$dir/$name.out" 2> "$dir/$name.err" &
+  pid=$!
+  sleep 0.5
+}
+
+# 1 and 2: the whole stream at 25x real time, with random datagrams among the frames.
+live fuzzed --idle-timeout 1.5 --send "127.0.0.1:$((port + 1))"
+python3 "$tools/udp/replay.py" "$stream" "127.0.0.1:$port" --rate 3000 --fuzz 7 > "$dir/fuzz.txt"
+wait "$pid"
+cat "$dir/fuzzed.out"
+cmp "$dir/fuzzed.csv" "$dir/offline.csv" || { echo "live log differs from the offline replay"; exit 1; }
+fuzz=$(awk '{ print $3 }' "$dir/fuzz.txt")
+grep -q "frames 15122, labels 1, garbage 0, truncated $fuzz," "$dir/fuzzed.out" ||
+  { echo "counts wrong: $fuzz fuzz datagrams sent"; exit 1; }
+echo "1, 2: log equal to the offline replay; $fuzz random datagrams counted as truncated"
+
+# 3: the stream stops 25 s into the turn; the bridge parks, then ends at its idle timeout.
+port=$((port + 2))
+live watchdog --idle-timeout 5
+python3 "$tools/udp/replay.py" "$stream" "127.0.0.1:$port" --rate 3000 --stop-after 3001
+wait "$pid"
+grep -q "parking: host silent (watchdog)" "$dir/watchdog.err" || { cat "$dir/watchdog.err"; exit 1; }
+grep -q "watchdog parks 1;" "$dir/watchdog.out" || { cat "$dir/watchdog.out"; exit 1; }
+grep -q "parked" "$dir/watchdog.err"
+echo "3: the watchdog parked the machine"
+
+# 4: SIGINT mid-stream.
+port=$((port + 2))
+live interrupted
+python3 "$tools/udp/replay.py" "$stream" "127.0.0.1:$port" --rate 1000 --stop-after 4000 &
+sender=$!
+sleep 2
+kill -INT "$pid"
+wait "$pid" || { echo "the bridge did not exit 0 after SIGINT"; exit 1; }
+wait "$sender"
+grep -q "parking: interrupted" "$dir/interrupted.err" && grep -q "^washout live: parked" "$dir/interrupted.err" ||
+  { cat "$dir/interrupted.err"; exit 1; }
+echo "4: SIGINT parked the machine, exit 0"
