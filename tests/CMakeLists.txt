@@ -63,6 +63,13 @@ add_test(NAME Live.LoopbackStreamIsTheOfflineReplay
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/live_loopback.sh $<TARGET_FILE:washout-cli>
                  ${PROJECT_SOURCE_DIR}/data ${PROJECT_SOURCE_DIR}/tools)
 set_tests_properties(Live.LoopbackStreamIsTheOfflineReplay PROPERTIES RUN_SERIAL TRUE TIMEOUT 120)
+# End to end with the real JSBSim, where Debian's flightgear package is installed.
+if(EXISTS /usr/games/JSBSim AND EXISTS /usr/share/games/flightgear/Aircraft/c172p)
+  add_test(NAME Live.JsbsimStreamsIntoTheBridge
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/jsbsim_live.sh $<TARGET_FILE:washout-cli>
+                   ${PROJECT_SOURCE_DIR}/data ${PROJECT_SOURCE_DIR}/tools)
+  set_tests_properties(Live.JsbsimStreamsIntoTheBridge PROPERTIES RUN_SERIAL TRUE TIMEOUT 300)
+endif()
 
 set(cli_dir ${CMAKE_CURRENT_BINARY_DIR}/cli)
 file(MAKE_DIRECTORY ${cli_dir})

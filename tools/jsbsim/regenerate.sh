@@ -2,6 +2,8 @@
 # Flies the flights of data/jsbsim/ with Debian's standalone JSBSim and FlightGear's
 # c172p flight model (package `flightgear`), and converts each to the replay format.
 #   tools/jsbsim/regenerate.sh [WASHOUT_CLI] [OUT_DIR]
+# With WASHOUT_LIVE_LOG=FILE the steep turn's UDP stream goes into `washout live` (its
+# log to FILE) instead of being recorded (tests/jsbsim_live.sh).
 # The root JSBSim wants (aircraft/, engine/, systems/) is built in a temporary folder
 # from the installed package; the c172p's FlightGear-only systems are left out and
 # washout-host.xml (the properties the flight model reads, and an autopilot) put in.
@@ -33,7 +35,13 @@ for script in "$here"/scripts/*.xml; do
     # bridge's test data (tests/live_loopback.sh).
     sed "s|PORT|$port|" "$here/socket.xml" > "$root/socket.xml"
     directives+=(--logdirectivefile=socket.xml)
-    "$here/../udp/record.py" "127.0.0.1:$port" "$out/$name.udp.txt" --idle 3 & recorder=$!
+    if [ -n "${WASHOUT_LIVE_LOG:-}" ]; then
+      # End to end: the stream into the live bridge instead of the recorder.
+      "$cli" live --listen "127.0.0.1:$port" --format jsbsim --machine report-gantry \
+        --preset landing-case1-stable --log "$WASHOUT_LIVE_LOG" --idle-timeout 3 & recorder=$!
+    else
+      "$here/../udp/record.py" "127.0.0.1:$port" "$out/$name.udp.txt" --idle 3 & recorder=$!
+    fi
     sleep 0.5
   fi
   (cd "$root" && "$jsbsim" --root=. --script="scripts/$name.xml" "${directives[@]}" \
