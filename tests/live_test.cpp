@@ -1,6 +1,8 @@
 // The live bridge's logic (src/live), driven datagram by datagram with a simulated wall
 // clock, on the JSBSim stream recorded from a real run (data/jsbsim/steep-turn.udp.txt).
 
+#include "live.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -10,7 +12,6 @@
 #include <string>
 #include <vector>
 
-#include "live.hpp"
 #include "machine_checks.hpp"
 
 namespace washout {
@@ -25,10 +26,13 @@ std::vector<std::string> datagrams() {
   return lines;
 }
 
-Parameters preset(double h) { return find_preset("landing-case1-stable")->parameters(h); }
+Parameters preset(double h) {
+  return find_preset("landing-case1-stable")->parameters(h);
+}
 
 live::SessionFactory factory(const Machine& m) {
-  return [m](double h, replay::RowSink* sink) { return replay::Session(preset(h), m, sink, "live"); };
+  return
+      [m](double h, replay::RowSink* sink) { return replay::Session(preset(h), m, sink, "live"); };
 }
 
 // What `washout replay STREAM --format jsbsim` writes.
@@ -233,7 +237,8 @@ TEST(Live, FlightgearProtocolDecodesAsTheJsbsimStream) {
   (void)jsb.decode(lines[0]);
   const replay::JsbsimColumns c = *replay::JsbsimColumns::find(
       {"Time", "vc-kts", "a-pilot-x-ft sec2", "a-pilot-y-ft sec2", "a-pilot-z-ft sec2", "phi-rad",
-       "theta-rad", "psi-rad", "p-rad sec", "q-rad sec", "r-rad sec", "gravity-ft sec2", "h-agl-ft"});
+       "theta-rad", "psi-rad", "p-rad sec", "q-rad sec", "r-rad sec", "gravity-ft sec2",
+       "h-agl-ft"});
   for (std::size_t i = 1; i < lines.size(); i += 97) {
     std::vector<std::string_view> cells;
     const std::string line = lines[i].substr(0, lines[i].size() - 1);

@@ -751,11 +751,13 @@ int cmd_live(const washout::live::Options& options, const washout::live::Endpoin
       "duplicate %zu, late %zu, paused %zu, ignored %zu (of the frames: off-step %zu, refused "
       "%zu); lost %zu; frame-rate changes %zu; watchdog parks %zu; commands sent %zu\n",
       n.datagrams, n.frames, n.labels, n.garbage, n.truncated, n.unlabelled, n.duplicate, n.late,
-      n.paused, n.ignored, n.off_step, n.refused, n.lost, n.rate_changes, n.watchdog_parks, n.commands);
+      n.paused, n.ignored, n.off_step, n.refused, n.lost, n.rate_changes, n.watchdog_parks,
+      n.commands);
   const washout::live::Percentiles l = washout::live::percentiles(bridge.latencies());
-  std::printf("latency, frame received to command sent: p50 %.3f ms, p99 %.3f ms, max %.3f ms "
-              "(%zu frames; the command waits for the platform's tick)\n",
-              1e3 * l.p50, 1e3 * l.p99, 1e3 * l.max, bridge.latencies().size());
+  std::printf(
+      "latency, frame received to command sent: p50 %.3f ms, p99 %.3f ms, max %.3f ms "
+      "(%zu frames; the command waits for the platform's tick)\n",
+      1e3 * l.p50, 1e3 * l.p99, 1e3 * l.max, bridge.latencies().size());
   if (!log_path.empty()) std::printf("wrote %s\n", log_path.c_str());
   return 0;
 }
@@ -882,7 +884,8 @@ int main(int argc, char** argv) {
     if (convert->parsed()) return cmd_convert(convert_in, convert_out, convert_format);
     if (sweep->parsed()) return cmd_sweep(sweep_inputs, sweep_out, sweep_po, vary, threads);
     if (live->parsed()) {
-      if (live_po.machine.empty()) throw CLI::RequiredError("--machine (the live bridge drives one)");
+      if (live_po.machine.empty())
+        throw CLI::RequiredError("--machine (the live bridge drives one)");
       live_options.format = live_format == "jsbsim" ? washout::live::HostFormat::kJsbsim
                                                     : washout::live::HostFormat::kFlightgear;
       live_options.platform = platform_format == "binary" ? washout::live::PlatformFormat::kBinary

@@ -62,8 +62,7 @@ Decoded Decoder::decode(std::string_view datagram) {
   };
   // FlightGear's /accelerations/pilot/* are JSBSim's a-pilot-*: body specific force.
   static const replay::JsbsimColumns kFlightgearColumns{0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10};
-  const replay::JsbsimColumns& c =
-      format_ == HostFormat::kJsbsim ? *columns_ : kFlightgearColumns;
+  const replay::JsbsimColumns& c = format_ == HostFormat::kJsbsim ? *columns_ : kFlightgearColumns;
   d.frame.t = number(c.t);
   d.resolution = io::printed_resolution(cells_[c.t]);
   d.frame.sample = c.sample(number);
@@ -181,8 +180,8 @@ void Bridge::accept(const Decoded& d, double now) {
     }
     session_ = factory_(*h_, log_);
     clock_ = replay::FrameClock(*h_);
-    event("host frame time " + io::format_double(*h_) + " s (" +
-          io::format_double(1.0 / *h_) + " Hz): the pipeline's step");
+    event("host frame time " + io::format_double(*h_) + " s (" + io::format_double(1.0 / *h_) +
+          " Hz): the pipeline's step");
     if (first_) {
       const Decoded first = *first_;
       first_.reset();
@@ -332,7 +331,9 @@ Percentiles percentiles(std::vector<double> v) {
 namespace {
 
 std::atomic<bool> g_interrupted{false};
-extern "C" void on_sigint(int) { g_interrupted.store(true); }
+extern "C" void on_sigint(int) {
+  g_interrupted.store(true);
+}
 
 sockaddr_in resolve(const std::string& endpoint, const char* what) {
   const std::size_t colon = endpoint.rfind(':');
@@ -355,8 +356,7 @@ sockaddr_in resolve(const std::string& endpoint, const char* what) {
 }
 
 double wall_seconds() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
-      .count();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
 struct Socket {
@@ -385,7 +385,8 @@ void run(Bridge& bridge, const Options& options, const Endpoints& endpoints) {
   struct sigaction sa {};
   sa.sa_handler = on_sigint;
   sigemptyset(&sa.sa_mask);
-  struct sigaction old_int {}, old_term {};
+  struct sigaction old_int {
+  }, old_term{};
   sigaction(SIGINT, &sa, &old_int);
   sigaction(SIGTERM, &sa, &old_term);
 

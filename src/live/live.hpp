@@ -91,22 +91,22 @@ class Decoder {
 
 /// What happened to the datagrams, and what the bridge did.
 struct Counts {
-  std::size_t datagrams = 0;   ///< received
-  std::size_t frames = 0;      ///< accepted and stepped (logged)
-  std::size_t labels = 0;      ///< JSBSim <LABELS> datagrams
-  std::size_t garbage = 0;     ///< not a frame of the format (text, numbers, finite)
-  std::size_t truncated = 0;   ///< fewer fields than the format or the labels name
-  std::size_t unlabelled = 0;  ///< JSBSim frames before any <LABELS>
-  std::size_t duplicate = 0;   ///< the same time as the last frame
-  std::size_t late = 0;        ///< earlier than the last frame
-  std::size_t lost = 0;        ///< frames missing in gaps (filled)
-  std::size_t off_step = 0;    ///< not a whole number of steps after the last
-  std::size_t refused = 0;     ///< the pipeline refused the step
-  std::size_t ignored = 0;     ///< arrived while parking or after an interrupt
-  std::size_t paused = 0;      ///< FlightGear frames with its freeze flag set
-  std::size_t rate_changes = 0;     ///< times the host's frame rate was seen to change
-  std::size_t watchdog_parks = 0;   ///< parks because the host fell silent
-  std::size_t commands = 0;         ///< platform packets
+  std::size_t datagrams = 0;       ///< received
+  std::size_t frames = 0;          ///< accepted and stepped (logged)
+  std::size_t labels = 0;          ///< JSBSim <LABELS> datagrams
+  std::size_t garbage = 0;         ///< not a frame of the format (text, numbers, finite)
+  std::size_t truncated = 0;       ///< fewer fields than the format or the labels name
+  std::size_t unlabelled = 0;      ///< JSBSim frames before any <LABELS>
+  std::size_t duplicate = 0;       ///< the same time as the last frame
+  std::size_t late = 0;            ///< earlier than the last frame
+  std::size_t lost = 0;            ///< frames missing in gaps (filled)
+  std::size_t off_step = 0;        ///< not a whole number of steps after the last
+  std::size_t refused = 0;         ///< the pipeline refused the step
+  std::size_t ignored = 0;         ///< arrived while parking or after an interrupt
+  std::size_t paused = 0;          ///< FlightGear frames with its freeze flag set
+  std::size_t rate_changes = 0;    ///< times the host's frame rate was seen to change
+  std::size_t watchdog_parks = 0;  ///< parks because the host fell silent
+  std::size_t commands = 0;        ///< platform packets
 };
 
 /// The bridge's settings.
@@ -168,7 +168,7 @@ class Bridge {
   std::optional<replay::Session> session_;
   replay::FrameClock clock_{0.0};
   double last_frame_time_ = 0.0;  // host time of the last frame stepped
-  std::optional<double> start_;  // wall time of the first tick
+  std::optional<double> start_;   // wall time of the first tick
   std::optional<double> last_arrival_;
   std::optional<double> unsent_since_;  // arrival of the newest frame not yet sent
   double idle_clock_ = 0.0;             // wall time the idle steps have reached
