@@ -68,7 +68,8 @@ if(EXISTS /usr/games/JSBSim AND EXISTS /usr/share/games/flightgear/Aircraft/c172
   add_test(NAME Live.JsbsimStreamsIntoTheBridge
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/jsbsim_live.sh $<TARGET_FILE:washout-cli>
                    ${PROJECT_SOURCE_DIR}/data ${PROJECT_SOURCE_DIR}/tools)
-  set_tests_properties(Live.JsbsimStreamsIntoTheBridge PROPERTIES RUN_SERIAL TRUE TIMEOUT 300)
+  # Labelled long: under the sanitizers the bridge falls behind JSBSim's full-speed stream.
+  set_tests_properties(Live.JsbsimStreamsIntoTheBridge PROPERTIES RUN_SERIAL TRUE TIMEOUT 300 LABELS long)
 endif()
 
 set(cli_dir ${CMAKE_CURRENT_BINARY_DIR}/cli)

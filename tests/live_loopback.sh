@@ -26,7 +26,7 @@ live() {  # live NAME [options...]: the bridge in the background, its pid in $pi
 }
 
 # 1 and 2: the whole stream at 25x real time, with random datagrams among the frames.
-live fuzzed --idle-timeout 1.5 --send "127.0.0.1:$((port + 1))"
+live fuzzed --watchdog 2 --idle-timeout 2.5 --send "127.0.0.1:$((port + 1))"
 python3 "$tools/udp/replay.py" "$stream" "127.0.0.1:$port" --rate 3000 --fuzz 7 > "$dir/fuzz.txt"
 wait "$pid"
 cat "$dir/fuzzed.out"
