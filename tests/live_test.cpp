@@ -214,7 +214,6 @@ TEST(Live, PausedHostFreezesAndResumes) {
 TEST(Live, FrameRateChangeIsReportedAndFilled) {
   const Machine m = report_gantry();
   std::ostringstream events;
-  replay::CsvSink sink(events);  // rows not needed here
   live::Bridge b({}, factory(m), nullptr, &events);
   const std::vector<std::string> lines = datagrams();
   double now = 0;

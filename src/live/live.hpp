@@ -181,13 +181,14 @@ class Bridge {
   std::vector<double> latencies_;
 };
 
-/// The socket loop: binds `listen` (HOST:PORT), sends to `send` (HOST:PORT, or none),
-/// ticks at options.rate until done (SIGINT parks first).  Returns the bridge for its
-/// counts.  Throws std::runtime_error on a socket error at start.
+/// Where the bridge listens and sends.
 struct Endpoints {
   std::string listen;
   std::string send;  ///< empty: compute and log only
 };
+/// The socket loop: binds `listen` (HOST:PORT), sends to `send` (HOST:PORT, or none),
+/// ticks at options.rate until the bridge is done (SIGINT and SIGTERM park first); the
+/// bridge keeps the counts.  Throws std::runtime_error on a socket error at start.
 void run(Bridge& bridge, const Options& options, const Endpoints& endpoints);
 
 /// p50, p99 and max of latencies, s (0 when empty).

@@ -141,14 +141,15 @@ py::dict replay(const py::array_t<double, py::array::c_style | py::array::forcec
   }
   // Frames straight from the array, with the replay's checks on time (FrameReader's).
   py::ssize_t i = 0;
+  washout::replay::FrameClock clock(step);
   auto next = [&](washout::replay::Frame& f) {
     if (i == n) return false;
     f.t = x(i, 0);
     if (i > 0 && !(f.t > x(i - 1, 0))) {
       throw py::value_error("samples row " + std::to_string(i) + ": t does not increase");
     }
-    if (!h && i > 0 &&
-        std::abs((f.t - x(i - 1, 0)) - step) > washout::replay::kStepJitterTolerance * step) {
+    using Verdict = washout::replay::FrameClock::Verdict;
+    if (const Verdict v = clock.next(f.t); !h && v != Verdict::kFirst && v != Verdict::kStep) {
       throw py::value_error("samples row " + std::to_string(i) +
                             ": the step is not uniform (give h)");
     }
