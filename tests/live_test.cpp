@@ -135,7 +135,7 @@ TEST(Live, FuzzedStreamStaysUpWithItsCountsRight) {
   EXPECT_GT(n.truncated, 0U);
   EXPECT_EQ(n.duplicate, repeats);
   EXPECT_EQ(n.late, stale);
-  EXPECT_EQ(n.lost + n.off_step + n.refused + n.ignored + n.watchdog_parks, 0U);
+  EXPECT_EQ(n.filled + n.jumps + n.off_step + n.refused + n.ignored + n.watchdog_parks, 0U);
   EXPECT_EQ(n.datagrams, lines.size() + bad + repeats + stale);
   EXPECT_TRUE(f.log.str() == offline_rows(m)) << "the log differs from the offline replay";
 }
@@ -223,7 +223,7 @@ TEST(Live, FrameRateChangeIsReportedAndFilled) {
     (void)b.tick(now);
   }
   EXPECT_EQ(b.counts().rate_changes, 2U);
-  EXPECT_EQ(b.counts().lost, 1000U) << b.counts().off_step << " off-step";
+  EXPECT_EQ(b.counts().filled, 1000U) << b.counts().off_step << " off-step";
   EXPECT_EQ(b.counts().frames, 15122U - 1000U);
   EXPECT_NE(events.str().find("frame rate changed: about 60"), std::string::npos) << events.str();
 }
@@ -261,6 +261,8 @@ TEST(Live, FlightgearProtocolDecodesAsTheJsbsimStream) {
   }
   EXPECT_EQ(fg.decode("1,2,3\n").kind, live::Decoded::Kind::kTruncated);
   EXPECT_EQ(fg.decode("1,2,3,4,5,6,7,8,nan,10,11,0\n").kind, live::Decoded::Kind::kGarbage);
+  // FlightGear's start-up frames: zeros, gravity included.
+  EXPECT_EQ(fg.decode("0,0,0,0,0,0,0,0,0,-32,0,0\n").kind, live::Decoded::Kind::kGarbage);
   EXPECT_EQ(live::Decoder(live::HostFormat::kJsbsim).decode(lines[5]).kind,
             live::Decoded::Kind::kUnlabelled);
 }
@@ -295,6 +297,29 @@ TEST(Live, PlatformPacketsCarryTheCommand) {
   for (int i = 0; i < 6; ++i) EXPECT_EQ(d(72 + 8 * i), c.actuators[i]);
   EXPECT_EQ(live::encode(live::PlatformFormat::kCsv, 77, 12.5, c),
             "washout,77,12.5,frozen,5,0.5,-1.25,2,0.1,-0.2,0.3,1,2,3,4,5,6\n");
+}
+
+// A jump in host time beyond the watchdog (a reposition) is never filled step by step:
+// the machine parks and engages anew on the host's frames after it.
+TEST(Live, HostTimeJumpParksAndEngagesAnew) {
+  const Machine m = report_gantry();
+  std::ostringstream events;
+  live::Bridge b({}, factory(m), nullptr, &events);
+  const std::vector<std::string> lines = datagrams();
+  double now = 0;
+  for (std::size_t i = 0; i < 3000; ++i) {
+    b.receive(lines[i], now += 1.0 / 120);
+    (void)b.tick(now);
+  }
+  b.receive(lines[9000], now += 1.0 / 120);  // 50 s later in host time
+  EXPECT_EQ(b.counts().jumps, 1U);
+  EXPECT_EQ(b.counts().filled, 0U);
+  EXPECT_EQ(b.state(), MachineState::kParking);
+  for (std::size_t i = 9001; b.state() != MachineState::kEngaging && i < 10000; ++i) {
+    b.receive(lines[i], now += 1.0 / 120);
+    (void)b.tick(now);
+  }
+  EXPECT_EQ(b.state(), MachineState::kEngaging) << events.str();
 }
 
 TEST(Live, InterruptParksThenEnds) {

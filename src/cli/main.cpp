@@ -749,9 +749,9 @@ int cmd_live(const washout::live::Options& options, const washout::live::Endpoin
   std::printf(
       "datagrams %zu: frames %zu, labels %zu, garbage %zu, truncated %zu, unlabelled %zu, "
       "duplicate %zu, late %zu, paused %zu, ignored %zu (of the frames: off-step %zu, refused "
-      "%zu); lost %zu; frame-rate changes %zu; watchdog parks %zu; commands sent %zu\n",
+      "%zu); steps filled %zu; time jumps %zu; frame-rate changes %zu; watchdog parks %zu; commands sent %zu\n",
       n.datagrams, n.frames, n.labels, n.garbage, n.truncated, n.unlabelled, n.duplicate, n.late,
-      n.paused, n.ignored, n.off_step, n.refused, n.lost, n.rate_changes, n.watchdog_parks,
+      n.paused, n.ignored, n.off_step, n.refused, n.filled, n.jumps, n.rate_changes, n.watchdog_parks,
       n.commands);
   const washout::live::Percentiles l = washout::live::percentiles(bridge.latencies());
   std::printf(

@@ -67,7 +67,9 @@ Decoded Decoder::decode(std::string_view datagram) {
   d.resolution = io::printed_resolution(cells_[c.t]);
   d.frame.sample = c.sample(number);
   if (format_ == HostFormat::kFlightgear) d.paused = number(11) != 0.0;
-  if (bad) {
+  // Gravity is positive: FlightGear sends frames of zeros, gravity included, while its
+  // flight model starts.
+  if (bad || (c.g && !(number(*c.g) > 0.0))) {
     d.kind = Decoded::Kind::kGarbage;
     return d;
   }
@@ -196,13 +198,21 @@ void Bridge::accept(const Decoded& d, double now) {
   if (st == MachineState::kParked) clock_.reset();  // a new engagement
   using V = replay::FrameClock::Verdict;
   const std::optional<double> before = clock_.last();
+  if (before && d.frame.t - *before > options_.watchdog) {
+    // A jump in host time (a reposition, a restart, a stall longer than the watchdog):
+    // never filled step by step; the machine parks and engages anew.
+    ++counts_.jumps;
+    event("host time jumped by " + io::format_double(d.frame.t - *before) + " s");
+    park("host time jumped");
+    clock_.reset();
+    return;
+  }
   long n = 1;
   switch (clock_.next(d.frame.t, d.resolution)) {
     case V::kFirst:
     case V::kStep: break;
     case V::kGap:
       n = clock_.steps();
-      counts_.lost += static_cast<std::size_t>(n - 1);
       break;
     case V::kDuplicate:
       ++counts_.duplicate;
@@ -231,19 +241,21 @@ void Bridge::accept(const Decoded& d, double now) {
   if (session_->state() == MachineState::kFrozen && session_->resume() == Status::kOk) {
     event("host resumed");
   }
-  if (n == last_gap_) {
-    if (++same_gap_ == 5 && n > 1) {
+  counts_.filled += static_cast<std::size_t>(n - 1);
+  // A frame rate below the pipeline's (frames several steps apart) is reported once it
+  // holds for five frames, and so is the return to one step a frame.
+  if ((n > 1) != slow_) {
+    if (++against_ == 5) {
+      slow_ = !slow_;
+      against_ = 0;
       ++counts_.rate_changes;
-      event("host frame rate changed: about " + io::format_double(1.0 / (*h_ * double(n))) +
-            " Hz, each frame fills " + std::to_string(n) + " steps of the pipeline");
+      event(slow_ ? "host frame rate changed: about " +
+                        io::format_double(1.0 / (*h_ * double(n))) + " Hz, each frame fills " +
+                        std::to_string(n) + " steps of the pipeline"
+                  : std::string("host frame rate back to the pipeline's step"));
     }
   } else {
-    if (last_gap_ > 1 && same_gap_ >= 5 && n == 1) {
-      ++counts_.rate_changes;
-      event("host frame rate back to the pipeline's step");
-    }
-    last_gap_ = n;
-    same_gap_ = 1;
+    against_ = 0;
   }
   // Frames missing in a gap: the pipeline steps on, the frame that ended it held.
   for (long k = n - 1; k >= 1; --k) {

@@ -12,8 +12,10 @@
 /// last (replay::FrameClock: 0.1 % plus the printed times' rounding) is stepped once and
 /// logged, exactly as a file replay steps it, so a loss-free live run logs what
 /// `washout replay --format jsbsim` of the same stream writes.  A frame n > 1 steps
-/// later (frames lost, or the host slowed down) is stepped n times, the missing frames
-/// filled with it; a frame not a whole number of steps later is stepped round(dt/h)
+/// later (frames lost, or a host slower than h, as FlightGear is: its frames are several
+/// of its flight model's steps apart) is stepped n times, the missing frames filled with
+/// it; a jump in host time beyond the watchdog time parks the machine (engaged anew on
+/// the next frame); a frame not a whole number of steps later is stepped round(dt/h)
 /// times (at least once) and counted off-step.  Duplicates (same time) and late frames
 /// (earlier) are counted and dropped.  Between host frames the platform is sent the
 /// last command (held: a pose the limit stage passed, so within the machine's limits).
@@ -94,12 +96,13 @@ struct Counts {
   std::size_t datagrams = 0;       ///< received
   std::size_t frames = 0;          ///< accepted and stepped (logged)
   std::size_t labels = 0;          ///< JSBSim <LABELS> datagrams
-  std::size_t garbage = 0;         ///< not a frame of the format (text, numbers, finite)
+  std::size_t garbage = 0;         ///< a needed field not a finite number, or gravity <= 0
   std::size_t truncated = 0;       ///< fewer fields than the format or the labels name
   std::size_t unlabelled = 0;      ///< JSBSim frames before any <LABELS>
   std::size_t duplicate = 0;       ///< the same time as the last frame
   std::size_t late = 0;            ///< earlier than the last frame
-  std::size_t lost = 0;            ///< frames missing in gaps (filled)
+  std::size_t filled = 0;          ///< steps filled between frames n > 1 steps apart
+  std::size_t jumps = 0;           ///< frames after a host-time jump beyond the watchdog (parks)
   std::size_t off_step = 0;        ///< not a whole number of steps after the last
   std::size_t refused = 0;         ///< the pipeline refused the step
   std::size_t ignored = 0;         ///< arrived while parking or after an interrupt
@@ -172,8 +175,8 @@ class Bridge {
   std::optional<double> last_arrival_;
   std::optional<double> unsent_since_;  // arrival of the newest frame not yet sent
   double idle_clock_ = 0.0;             // wall time the idle steps have reached
-  long last_gap_ = 0;
-  int same_gap_ = 0;
+  bool slow_ = false;  // frames several steps apart
+  int against_ = 0;    // frames in a row that say otherwise
   int duplicates_in_a_row_ = 0;
   bool interrupted_ = false, done_ = false, gravity_said_ = false, parking_ = false;
   std::uint32_t seq_ = 0;
