@@ -4,7 +4,9 @@
 #   1. its log equals `washout replay --format jsbsim` of the same stream, to the byte;
 #   2. random datagrams among the frames are counted and change nothing;
 #   3. when the stream stops mid-flight the watchdog parks the machine;
-#   4. SIGINT parks, then the bridge exits 0.
+#   4. SIGINT parks, then the bridge exits 0;
+#   5. the FlightGear stream recorded from a real run (data/flightgear/c172p-turn.udp.txt)
+#      gives the log of `washout replay --format flightgear` of the same file.
 # Usage: live_loopback.sh WASHOUT_CLI DATA_DIR TOOLS_DIR
 set -euo pipefail
 cli=$1 data=$2 tools=$3
@@ -12,7 +14,9 @@ stream="$data/jsbsim/steep-turn.udp.txt"
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
 port=$((20000 + $$ % 20000))
-args=(--format jsbsim --machine report-gantry --preset landing-case1-stable --rate 60)
+# --late 0.4: the stream is sent faster than real time, and the sender may hiccup; a frame
+# that late would otherwise (rightly) be stepped without, and the log would differ.
+args=(--format jsbsim --machine report-gantry --preset landing-case1-stable --rate 60 --late 0.4)
 
 "$cli" replay "$stream" --format jsbsim --machine report-gantry --preset landing-case1-stable \
   -o "$dir/offline.csv" > /dev/null
@@ -58,3 +62,17 @@ wait "$sender"
 grep -q "parking: interrupted" "$dir/interrupted.err" && grep -q "^washout live: parked" "$dir/interrupted.err" ||
   { cat "$dir/interrupted.err"; exit 1; }
 echo "4: SIGINT parked the machine, exit 0"
+
+# 5: FlightGear's stream, its frames 5 to 120 flight-model steps apart.
+port=$((port + 2))
+fg="$data/flightgear/c172p-turn.udp.txt"
+h=0.008333333333333333
+"$cli" replay "$fg" --format flightgear --h $h --machine report-gantry \
+  --preset landing-case1-stable -o "$dir/fg-offline.csv" > /dev/null
+args=(--format flightgear --h $h --machine report-gantry --preset landing-case1-stable --watchdog 1.5
+      --late 1.2 --idle-timeout 2)
+live flightgear
+python3 "$tools/udp/replay.py" "$fg" "127.0.0.1:$port" --rate 500
+wait "$pid"
+cmp "$dir/flightgear.csv" "$dir/fg-offline.csv" || { echo "FlightGear: live log differs"; exit 1; }
+echo "5: FlightGear stream: log equal to the offline replay ($(($(wc -l < "$dir/fg-offline.csv") - 1)) steps)"

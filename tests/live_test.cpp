@@ -44,8 +44,8 @@ std::string offline_rows(const Machine& m) {
   return os.str();
 }
 
-// Feeds `lines` a host frame time apart, ticking the platform every other frame (60 Hz),
-// and records the command after every pipeline step.
+// Feeds `lines` a host frame time apart, ticking the platform after each, and records
+// the command after every pipeline step.
 struct Feed {
   explicit Feed(const Machine& m, live::Options o = {})
       : machine(m), sink(log), bridge(o, factory(m), &sink) {}
@@ -53,20 +53,29 @@ struct Feed {
     bridge.receive(d, now);
     record();
   }
-  void frame_time() {
+  void frame_time() {  // the platform ticks at the host's 120 Hz
     now += 1.0 / 120.0;
-    if (++k % 2 == 0) (void)bridge.tick(now);
+    (void)bridge.tick(now);
+    record();
   }
+  // The pose after each step the bridge took since the last call (one at most, but for
+  // the first frame, held until the second gives the step).
   void record() {
-    if (bridge.state() != MachineState::kParked || !poses.empty())
-      poses.push_back(bridge.command().reference);
+    const live::Counts& c = bridge.counts();
+    const std::size_t steps = c.frames + c.filled + c.idle_steps;
+    if (steps == steps_seen) return;
+    if (steps_seen > 0) {
+      EXPECT_EQ(steps, steps_seen + 1) << "more than one step between records";
+    }
+    steps_seen = steps;
+    poses.push_back(bridge.command().reference);
   }
+  std::size_t steps_seen = 0;
   const Machine& machine;
   std::ostringstream log;
   replay::CsvSink sink;
   live::Bridge bridge;
   double now = 0.0;
-  long k = 0;
   std::vector<Pose> poses;  // the reference pose after every step
 };
 
@@ -185,6 +194,65 @@ INSTANTIATE_TEST_SUITE_P(Builtin, LiveOnMachine,
                          ::testing::Values(report_gantry(), hexapod_generic()),
                          test::machine_test_name);
 
+// A real FlightGear flight (data/flightgear/c172p-turn.udp.txt): its frames are 5 to 120
+// of its flight model's 1/120-s steps apart.  Through the bridge at that step, the log
+// is the offline replay of the same file (frames placed on the step grid the same way),
+// every step within the machine's limits, and silence parks it to neutral.
+TEST_P(LiveOnMachine, FlightgearFlightIsTheOfflineReplay) {
+  const Machine& m = GetParam();
+  const std::string file = std::string(WASHOUT_DATA_DIR) + "/flightgear/c172p-turn.udp.txt";
+  live::Options o;
+  o.format = live::HostFormat::kFlightgear;
+  o.h = 1.0 / 120.0;
+  o.watchdog = 1.5;  // FlightGear's first frames are up to 1 s apart
+  Feed f(m, o);
+  std::ifstream in(file, std::ios::binary);
+  std::size_t frames = 0;
+  double last_t = 0;
+  for (std::string l; std::getline(in, l);) {
+    if (l[0] == '#') continue;
+    const double t = std::stod(l.substr(0, l.find(',')));
+    f.now += t - last_t;  // in real time
+    last_t = t;
+    f.bridge.receive(l + "\n", f.now);
+    (void)f.bridge.tick(f.now);
+    ++frames;
+  }
+  EXPECT_EQ(f.bridge.counts().frames, frames);
+  EXPECT_GT(f.bridge.counts().filled, 10U * frames);
+  EXPECT_EQ(f.bridge.counts().jumps + f.bridge.counts().garbage, 0U);
+  replay::FrameReader reader(file, o.h, replay::InputFormat::kFlightgear);
+  std::ostringstream offline;
+  (void)replay::replay([&](replay::Frame& fr) { return reader.next(fr); }, preset(*o.h), &offline,
+                       "offline", m);
+  EXPECT_TRUE(f.log.str() == offline.str()) << "the log differs from the offline replay";
+  // Every step: the log's rows (one per step, the filled ones included), then the park.
+  std::vector<Vector6d> q;
+  std::istringstream rows(f.log.str());
+  std::string row;
+  std::getline(rows, row);  // the header
+  while (std::getline(rows, row)) {
+    std::vector<std::string_view> cells;
+    io::split_cells(row, cells);
+    Vector6d head;
+    for (int i = 0; i < 6; ++i) head[i] = std::stod(std::string(cells[std::size_t(i) + 1]));
+    q.push_back(test::actuators_of(m, m.reference_from_head(Pose::from_vector(head))));
+  }
+  EXPECT_EQ(q.size(), f.bridge.counts().frames + f.bridge.counts().filled);
+  EXPECT_EQ(f.bridge.counts().idle_steps, 0U);
+  f.poses.clear();
+  f.steps_seen = q.size();
+  for (int k = 0; k < static_cast<int>((o.watchdog + m.park_time + 1.0) / *o.h); ++k) {
+    (void)f.bridge.tick(f.now += *o.h);
+    f.record();
+  }
+  EXPECT_EQ(f.bridge.state(), MachineState::kParked);
+  EXPECT_TRUE(f.bridge.command().reference.vector().isZero(0.0));
+  for (const Pose& p : f.poses) q.push_back(test::actuators_of(m, p));
+  const test::MachineLimits l = test::limits_of(m);
+  test::expect_within(q, l.lo, l.hi, l.v_max, l.a_max, *o.h);
+}
+
 // The host's time stops (JSBSim paused): frozen, the pose held; when it moves on the
 // run resumes and the log is the clean run's.
 TEST(Live, PausedHostFreezesAndResumes) {
@@ -193,20 +261,25 @@ TEST(Live, PausedHostFreezesAndResumes) {
   const std::vector<std::string> lines = datagrams();
   for (std::size_t i = 0; i < lines.size(); ++i) {
     f.send(lines[i]);
-    if (i == 3000) {
-      const Pose held = f.bridge.command().head;
-      for (int r = 0; r < 40; ++r) {  // a third of a second of the same frame
+    if (i == 3000) {  // 25 s into the turn
+      for (int r = 0; r < 360; ++r) {  // three seconds of the same frame
         f.frame_time();
         f.send(lines[i]);
       }
       EXPECT_EQ(f.bridge.state(), MachineState::kFrozen);
-      EXPECT_EQ(f.bridge.command().head.vector(), held.vector());
+      // Brought to rest within the limits (not stopped dead on the pose it had).
+      const std::size_t k = f.poses.size();
+      EXPECT_EQ(f.poses[k - 1].vector(), f.poses[k - 2].vector());
     }
     f.frame_time();
   }
-  EXPECT_EQ(f.bridge.counts().duplicate, 40U);
+  EXPECT_EQ(f.bridge.counts().duplicate, 360U);
+  EXPECT_GT(f.bridge.counts().idle_steps, 300U);
   EXPECT_EQ(f.bridge.state(), MachineState::kRunning);
-  EXPECT_TRUE(f.log.str() == offline_rows(m)) << "the log differs from the offline replay";
+  std::vector<Vector6d> q;
+  for (const Pose& p : f.poses) q.push_back(test::actuators_of(m, p));
+  const test::MachineLimits l = test::limits_of(m);
+  test::expect_within(q, l.lo, l.hi, l.v_max, l.a_max, *f.bridge.h());
 }
 
 // The host drops to 60 Hz for a while: each frame fills two steps, the change is

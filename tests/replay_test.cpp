@@ -118,10 +118,17 @@ TEST(Replay, BadInputIsRefusedWithFileLineAndColumn) {
       EXPECT_NE(msg.find(c.what), std::string::npos) << c.name << ": " << msg;
     }
   }
-  // A given step lifts the uniformity requirement but not the ordering.
+  // A given step lifts the uniformity requirement but not the ordering: the frames are
+  // placed on its grid, a frame three steps after the last stepped three times (the two
+  // steps before it filled with it), as the live bridge does with a slower host.
   const std::string path =
-      write_file("non_uniform_ok.csv", header + row0 + row1 + "0.2,0,0,0,1,0,0,0,0,0\n");
-  EXPECT_EQ(load_frames(path, 0.05).size(), 3u);
+      write_file("non_uniform_ok.csv", header + row0 + row1 + "0.2,0.1,0,0,1,0,0,0,0,0\n");
+  const std::vector<Frame> frames = load_frames(path, 0.05);
+  ASSERT_EQ(frames.size(), 5u);
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    EXPECT_NEAR(frames[i].t, 0.05 * double(i), 1e-15);
+    EXPECT_EQ(frames[i].sample.attitude.phi, i < 2 ? 0.0 : 0.1) << i;
+  }
 }
 
 TEST(Replay, AtomicFileLeavesTheOldFileOrNone) {

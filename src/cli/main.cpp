@@ -47,9 +47,10 @@ void add_machine_option(CLI::App& app, std::string& machine) {
 // --format replay|jsbsim: what the input files are.
 void add_format_option(CLI::App& app, std::string& format) {
   app.add_option("--format", format,
-                 "input: replay (t, phi, theta, psi, ax, ay, az, p, q, r) or jsbsim (JSBSim's CSV "
-                 "output, converted on reading; docs/hosts.md)")
-      ->check(CLI::IsMember({"replay", "jsbsim"}));
+                 "input: replay (t, phi, theta, psi, ax, ay, az, p, q, r), jsbsim (JSBSim's CSV "
+                 "output or socket stream, converted on reading) or flightgear (a recorded stream "
+                 "of data/flightgear/washout.xml; docs/hosts.md)")
+      ->check(CLI::IsMember({"replay", "jsbsim", "flightgear"}));
 }
 
 std::optional<washout::Machine> load_machine(const std::string& name_or_file) {
@@ -749,9 +750,9 @@ int cmd_live(const washout::live::Options& options, const washout::live::Endpoin
   std::printf(
       "datagrams %zu: frames %zu, labels %zu, garbage %zu, truncated %zu, unlabelled %zu, "
       "duplicate %zu, late %zu, paused %zu, ignored %zu (of the frames: off-step %zu, refused "
-      "%zu); steps filled %zu; time jumps %zu; frame-rate changes %zu; watchdog parks %zu; commands sent %zu\n",
+      "%zu); steps filled %zu, without a frame %zu; time jumps %zu; frame-rate changes %zu; watchdog parks %zu; commands sent %zu\n",
       n.datagrams, n.frames, n.labels, n.garbage, n.truncated, n.unlabelled, n.duplicate, n.late,
-      n.paused, n.ignored, n.off_step, n.refused, n.filled, n.jumps, n.rate_changes, n.watchdog_parks,
+      n.paused, n.ignored, n.off_step, n.refused, n.filled, n.idle_steps, n.jumps, n.rate_changes, n.watchdog_parks,
       n.commands);
   const washout::live::Percentiles l = washout::live::percentiles(bridge.latencies());
   std::printf(
@@ -867,6 +868,10 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   live->add_option("--watchdog", live_options.watchdog,
                    "park when the host is silent for S seconds (default 0.5)")
+      ->check(CLI::PositiveNumber);
+  live->add_option("--late", live_options.late,
+                   "no frame for S seconds while running: the machine is stepped without one, "
+                   "slowing within its limits (default 1.5 host frame times)")
       ->check(CLI::PositiveNumber);
   live->add_option("--algorithm", live_algorithm, "quasi-optimum (default) or classical")
       ->check(CLI::IsMember({"quasi-optimum", "classical"}));

@@ -30,6 +30,11 @@ CsvReader::CsvReader(std::string path) : path_(std::move(path)), in_(path_, std:
   for (std::size_t i = first; i < cells_.size(); ++i) names_.emplace_back(cells_[i]);
 }
 
+CsvReader::CsvReader(std::string path, std::vector<std::string> names)
+    : path_(std::move(path)), in_(path_, std::ios::binary), names_(std::move(names)) {
+  if (!in_) throw CsvError(path_, 0, 0, "cannot open file");
+}
+
 bool CsvReader::read_line() {
   while (std::getline(in_, line_)) {
     ++line_no_;

@@ -46,6 +46,9 @@ class CsvReader {
   /// output writes it, is not a column: a recorded stream reads as its CSV).  Throws CsvError if it
   /// cannot be opened, is empty, or has no header.
   explicit CsvReader(std::string path);
+  /// A file without a header row (a recorded stream of a fixed field order): its columns
+  /// are `names`.
+  CsvReader(std::string path, std::vector<std::string> names);
 
   /// Index of the named column; throws CsvError (at the header line) if absent.
   [[nodiscard]] std::size_t column(std::string_view name) const;

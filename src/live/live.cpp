@@ -117,6 +117,7 @@ void Options::validate() const {
   if (h) positive("h", *h);
   positive("rate", rate);
   positive("watchdog", watchdog);
+  if (late) positive("late", *late);
   if (idle_timeout) positive("idle_timeout", *idle_timeout);
 }
 
@@ -181,6 +182,7 @@ void Bridge::accept(const Decoded& d, double now) {
       h_ = dt;
     }
     session_ = factory_(*h_, log_);
+    host_dt_ = *h_;
     clock_ = replay::FrameClock(*h_);
     event("host frame time " + io::format_double(*h_) + " s (" + io::format_double(1.0 / *h_) +
           " Hz): the pipeline's step");
@@ -209,11 +211,9 @@ void Bridge::accept(const Decoded& d, double now) {
   }
   long n = 1;
   switch (clock_.next(d.frame.t, d.resolution)) {
-    case V::kFirst:
-    case V::kStep: break;
-    case V::kGap:
-      n = clock_.steps();
-      break;
+    case V::kFirst: break;
+    case V::kStep:
+    case V::kGap: n = clock_.steps(); break;
     case V::kDuplicate:
       ++counts_.duplicate;
       // The host's time stopped: two repeats or more, or FlightGear's flag, is a pause.
@@ -225,9 +225,7 @@ void Bridge::accept(const Decoded& d, double now) {
     case V::kLate: ++counts_.late; return;
     case V::kOffStep:
       ++counts_.off_step;
-      n = std::max(1L, std::lround((d.frame.t - *before) / *h_));
-      clock_.reset();
-      (void)clock_.next(d.frame.t, d.resolution);
+      n = clock_.steps();
       break;
   }
   duplicates_in_a_row_ = 0;
@@ -242,6 +240,7 @@ void Bridge::accept(const Decoded& d, double now) {
     event("host resumed");
   }
   counts_.filled += static_cast<std::size_t>(n - 1);
+  host_dt_ = double(n) * *h_;
   // A frame rate below the pipeline's (frames several steps apart) is reported once it
   // holds for five frames, and so is the return to one step a frame.
   if ((n > 1) != slow_) {
@@ -278,6 +277,7 @@ void Bridge::step(const replay::Frame& f, double now) {
   if (engaging) event("engaged at host time " + io::format_double(f.t) + " s");
   last_frame_time_ = f.t;
   unsent_since_ = now;
+  idling_ = false;
 }
 
 void Bridge::park(const char* why) {
@@ -306,17 +306,30 @@ std::string Bridge::tick(double now) {
       ++counts_.watchdog_parks;
       park("host silent (watchdog)");
     }
-    if (session_->state() == MachineState::kParking) {
-      // The park fades on the wall clock, at the pipeline's step.
-      if (!parking_) idle_clock_ = now;
-      parking_ = true;
-      while (idle_clock_ + *h_ <= now && session_->state() == MachineState::kParking) {
-        (void)session_->idle();
+    // Without a frame the machine is not left standing where the last one put it (a stop
+    // beyond any acceleration limit): frozen, parking, or running with the host late by
+    // more than `late`, the pipeline steps on the wall clock without a sample (the law
+    // held; the limit stage brings the machine to the pose wanted within its limits).
+    const MachineState now_st = session_->state();
+    const double late = options_.late.value_or(1.5 * host_dt_);
+    if (now_st == MachineState::kFrozen || now_st == MachineState::kParking ||
+        ((now_st == MachineState::kRunning || now_st == MachineState::kEngaging) &&
+         silent > late)) {
+      // Half a step back, so that a platform ticking at 1/h gets one step a tick, not 0
+      // or 2 as rounding falls.
+      if (!idling_) idle_clock_ = now - 0.5 * *h_;
+      idling_ = true;
+      while (idle_clock_ + *h_ <= now && session_->idle() == Status::kOk) {
         idle_clock_ += *h_;
+        ++counts_.idle_steps;
+        if (session_->state() == MachineState::kParked) {
+          event("parked");
+          break;
+        }
       }
-      if (session_->state() == MachineState::kParked) event("parked");
+    } else {
+      idling_ = false;
     }
-    parking_ = session_->state() == MachineState::kParking;
   }
   if (interrupted_ && state() == MachineState::kParked) done_ = true;
   if (unsent_since_) {

@@ -18,7 +18,9 @@
 /// the next frame); a frame not a whole number of steps later is stepped round(dt/h)
 /// times (at least once) and counted off-step.  Duplicates (same time) and late frames
 /// (earlier) are counted and dropped.  Between host frames the platform is sent the
-/// last command (held: a pose the limit stage passed, so within the machine's limits).
+/// last command; when the host is late (no frame for 1.5 of its frame times), frozen or
+/// parking, the pipeline steps on the wall clock without a sample, so that the machine
+/// slows within its limits instead of stopping dead on a held pose.
 ///
 /// Machine states (pipeline.hpp): engage on the first frame; freeze when the host
 /// pauses (FlightGear: its freeze flag; JSBSim: its time stops, two frames or more
@@ -109,6 +111,7 @@ struct Counts {
   std::size_t paused = 0;          ///< FlightGear frames with its freeze flag set
   std::size_t rate_changes = 0;    ///< times the host's frame rate was seen to change
   std::size_t watchdog_parks = 0;  ///< parks because the host fell silent
+  std::size_t idle_steps = 0;      ///< steps without a frame (host late, frozen, parking)
   std::size_t commands = 0;        ///< platform packets
 };
 
@@ -119,6 +122,9 @@ struct Options {
   double rate = 60.0;       ///< platform packets per second
   double watchdog = 0.5;    ///< silence that parks the machine, s
   std::optional<double> idle_timeout;  ///< silence that ends the run (parked), s
+  /// Silence after which, running, the machine is stepped without a sample, s (default
+  /// 1.5 host frame times).  A host that is not real time (JSBSim in batch) needs more.
+  std::optional<double> late;
   PlatformFormat platform = PlatformFormat::kCsv;
   /// Validates (std::invalid_argument naming the field).
   void validate() const;
@@ -178,7 +184,8 @@ class Bridge {
   bool slow_ = false;  // frames several steps apart
   int against_ = 0;    // frames in a row that say otherwise
   int duplicates_in_a_row_ = 0;
-  bool interrupted_ = false, done_ = false, gravity_said_ = false, parking_ = false;
+  bool interrupted_ = false, done_ = false, gravity_said_ = false, idling_ = false;
+  double host_dt_ = 0.0;  // the host's last frame interval, s
   std::uint32_t seq_ = 0;
   Counts counts_;
   std::vector<double> latencies_;

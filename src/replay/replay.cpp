@@ -21,10 +21,10 @@ FrameClock::Verdict FrameClock::next(double t, double resolution) {
   if (dt < 0.0) return Verdict::kLate;
   const double n = std::round(dt / h_);
   const double tolerance = kStepJitterTolerance * h_ + 0.5 * (resolution + last_resolution_);
-  if (n < 1.0 || std::abs(dt - n * h_) > tolerance) return Verdict::kOffStep;
   last_ = t;
   last_resolution_ = resolution;
-  steps_ = static_cast<long>(n);
+  steps_ = std::max(1L, static_cast<long>(n));
+  if (n < 1.0 || std::abs(dt - n * h_) > tolerance) return Verdict::kOffStep;
   return steps_ == 1 ? Verdict::kStep : Verdict::kGap;
 }
 
@@ -68,8 +68,18 @@ std::size_t JsbsimColumns::last() const {
 }
 
 namespace {
+// The live bridge's FlightGear protocol, in its order (data/flightgear/washout.xml).
+const std::vector<std::string> kFlightgearFields = {"t", "phi", "theta", "psi", "p",  "q",
+                                                    "r", "fx",  "fy",    "fz",  "g", "frozen"};
+
+io::CsvReader open_csv(const std::string& path, InputFormat format) {
+  return format == InputFormat::kFlightgear ? io::CsvReader(path, kFlightgearFields)
+                                            : io::CsvReader(path);
+}
+
 // The replay format's columns, in JsbsimColumns' places.
 JsbsimColumns columns_of(const io::CsvReader& csv, InputFormat format) {
+  if (format == InputFormat::kFlightgear) return {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10};
   if (format == InputFormat::kJsbsim) {
     std::string missing;
     const auto c = JsbsimColumns::find(csv.names(), &missing);
@@ -92,7 +102,7 @@ JsbsimColumns columns_of(const io::CsvReader& csv, InputFormat format) {
 }  // namespace
 
 FrameReader::FrameReader(const std::string& path, std::optional<double> step, InputFormat format)
-    : csv_(path), format_(format), c_(columns_of(csv_, format)), uniform_check_(!step.has_value()) {
+    : csv_(open_csv(path, format)), format_(format), c_(columns_of(csv_, format)), uniform_check_(!step.has_value()) {
   if (format_ == InputFormat::kReplay) {
     c_x_ = csv_.find_column("x");
     c_y_ = csv_.find_column("y");
@@ -103,6 +113,7 @@ FrameReader::FrameReader(const std::string& path, std::optional<double> step, In
       throw io::CsvError(path, 0, 0, "step h must be finite and > 0");
     }
     step_ = *step;
+    clock_ = FrameClock(step_);
     return;
   }
   // The step is the input's: read the first two rows ahead.
@@ -127,8 +138,10 @@ bool FrameReader::read(Frame& f) {
   if (last_t_ && !(f.t > *last_t_)) {
     throw io::CsvError(csv_.path(), f.line, c_.t + 1, "time does not increase strictly");
   }
-  if (uniform_check_ && clock_.h() > 0 &&
-      clock_.next(f.t, io::printed_resolution(csv_.cell(c_.t))) != FrameClock::Verdict::kStep) {
+  const double resolution = io::printed_resolution(csv_.cell(c_.t));
+  if (!uniform_check_) {
+    if (clock_.next(f.t, resolution) != FrameClock::Verdict::kFirst) fill_ = clock_.steps() - 1;
+  } else if (clock_.h() > 0 && clock_.next(f.t, resolution) != FrameClock::Verdict::kStep) {
     throw io::CsvError(csv_.path(), f.line, c_.t + 1,
                        "time step " + io::format_double(f.t - *last_t_) + " differs from " +
                            io::format_double(step_) +
@@ -137,7 +150,7 @@ bool FrameReader::read(Frame& f) {
   }
   last_t_ = f.t;
   auto number = [this](std::size_t i) { return csv_.number(i); };
-  if (format_ == InputFormat::kJsbsim) {
+  if (format_ != InputFormat::kReplay) {
     f.sample = c_.sample(number);
   } else {
     f.sample.attitude = {number(c_.phi), number(c_.theta), number(c_.psi)};
@@ -151,13 +164,23 @@ bool FrameReader::read(Frame& f) {
 }
 
 bool FrameReader::next(Frame& f) {
+  if (fill_ > 0) {  // the frame again, one step later
+    f = fill_frame_;
+    f.t -= double(--fill_) * step_;
+    return true;
+  }
   if (pending_) {
     f = *pending_;
     pending_ = second_;
     second_.reset();
     return true;
   }
-  return read(f);
+  if (!read(f)) return false;
+  if (fill_ > 0) {  // a frame several steps after the last: first the steps before it
+    fill_frame_ = f;
+    f.t -= double(fill_) * step_;
+  }
+  return true;
 }
 
 std::vector<Frame> load_frames(const std::string& path, std::optional<double> step,

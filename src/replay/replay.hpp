@@ -35,6 +35,10 @@ enum class InputFormat {
   /// the standard 32.174 ft/s²), by name, with or without the /fdm/jsbsim/ prefix, in
   /// any order among other columns.
   kJsbsim,
+  /// A recorded stream of the live bridge's FlightGear protocol (data/flightgear/
+  /// washout.xml), no header: t, φ, θ, ψ (rad), p, q, r (rad/s), the specific force at
+  /// the pilot x, y, z (ft/s², body axes), gravity, the freeze flag (ignored).
+  kFlightgear,
 };
 
 /// How far a frame time may stray from the step, relative, beyond the rounding of the
@@ -54,13 +58,14 @@ class FrameClock {
     kDuplicate,  ///< the same time as the last frame
     kLate,       ///< earlier than the last frame
     kGap,        ///< later by `steps()` ≥ 2 steps (frames were lost)
-    kOffStep,    ///< later, but not by a whole number of steps
+    kOffStep,    ///< later, but not by a whole number of steps (steps(): round(dt/h), ≥ 1)
   };
   explicit FrameClock(double h) : h_(h) {}
   /// Classifies a frame at time t, printed with `resolution` (io::printed_resolution; 0
-  /// for a binary time), and, unless kDuplicate, kLate or kOffStep, takes it as the last.
+  /// for a binary time), and, unless kDuplicate or kLate, takes it as the last.
   Verdict next(double t, double resolution = 0.0);
-  /// The number of steps the last kStep or kGap frame is after the one before it.
+  /// The number of steps the last frame taken (but the first) is after the one before:
+  /// the frame is stepped that many times, the steps before it filled with it.
   [[nodiscard]] long steps() const { return steps_; }
   [[nodiscard]] double h() const { return h_; }
   /// The time of the last frame taken.
@@ -100,7 +105,10 @@ struct JsbsimColumns {
 
 /// Streams frames from a CSV file (extra columns ignored).  Checks that t increases
 /// strictly and, when no step is given, that every frame is one step after the last by
-/// the FrameClock rule; every error names file, line and column.
+/// the FrameClock rule.  With a step given, the frames are placed on its grid by their
+/// times, as the live bridge places them: a frame n steps after the last (FrameClock's
+/// steps()) comes n times, the n − 1 before it at its time minus whole steps (a host
+/// slower than the step, as FlightGear is).  Every error names file, line and column.
 class FrameReader {
  public:
   FrameReader(const std::string& path, std::optional<double> step,
@@ -124,6 +132,8 @@ class FrameReader {
   double step_ = 0.0;
   std::optional<Frame> pending_, second_;
   std::optional<double> last_t_;
+  Frame fill_frame_;  // the frame being repeated
+  long fill_ = 0;     // how many steps before its time the frame last given stands
   FrameClock clock_{0.0};
 };
 
@@ -302,10 +312,11 @@ struct ParameterChoices {
   std::string heading;      ///< none, initial, washout; empty: the preset's (none without)
   std::string yaw_washout;  ///< "0.2", "0.2rad/s" or "0.03Hz"; empty: the default
   std::string mode = "corrected";
-  std::string format = "replay";  ///< the input: replay or jsbsim
+  std::string format = "replay";  ///< the input: replay, jsbsim or flightgear
 
   [[nodiscard]] InputFormat input_format() const {
-    return format == "jsbsim" ? InputFormat::kJsbsim : InputFormat::kReplay;
+    if (format == "jsbsim") return InputFormat::kJsbsim;
+    return format == "flightgear" ? InputFormat::kFlightgear : InputFormat::kReplay;
   }
   /// The yaw-washout break frequency, rad/s.  Throws OptionError.
   [[nodiscard]] double yaw_washout_rad_s() const;

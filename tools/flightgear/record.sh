@@ -19,14 +19,15 @@ fg=/usr/share/games/flightgear
 command -v xvfb-run > /dev/null && [ -x /usr/games/fgfs ] ||
   { echo "needs Debian's flightgear and xvfb packages" >&2; exit 2; }
 work="$(mktemp -d)"
-trap 'rm -rf "$work"' EXIT
+trap '[ -n "${KEEP_WORK:-}" ] || rm -rf "$work"' EXIT; echo "work $work" >&2
 mkdir -p "$work/root/Protocol" "$work/home"
 for e in "$fg"/*; do [ "$(basename "$e")" = Protocol ] || ln -s "$e" "$work/root/"; done
 ln -s "$fg"/Protocol/* "$work/root/Protocol/"
 cp "$here/../../data/flightgear/washout.xml" "$work/root/Protocol/"
 if [ -n "$live" ]; then
   "$cli" live --listen "127.0.0.1:$port" --format flightgear --machine report-gantry \
-    --preset landing-case1-stable --h 0.008333333333333333 --log "$out" --idle-timeout 20 \
+    --preset landing-case1-stable --h 0.008333333333333333 --watchdog 1.5 --log "$out" \
+    --idle-timeout 20 \
     > "$work/live.out" 2> "$work/live.err" &
 else
   "$here/../udp/record.py" "127.0.0.1:$port" "$out" --idle 60 &

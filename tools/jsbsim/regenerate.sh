@@ -38,7 +38,7 @@ for script in "$here"/scripts/*.xml; do
     if [ -n "${WASHOUT_LIVE_LOG:-}" ]; then
       # End to end: the stream into the live bridge instead of the recorder.
       "$cli" live --listen "127.0.0.1:$port" --format jsbsim --machine report-gantry \
-        --preset landing-case1-stable --log "$WASHOUT_LIVE_LOG" --idle-timeout 3 & recorder=$!
+        --preset landing-case1-stable --log "$WASHOUT_LIVE_LOG" --idle-timeout 3 --late 1 & recorder=$!
     else
       "$here/../udp/record.py" "127.0.0.1:$port" "$out/$name.udp.txt" --idle 3 & recorder=$!
     fi

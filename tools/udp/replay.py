@@ -26,7 +26,7 @@ def main():
     host, port = a.send.rsplit(":", 1)
     s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
     with open(a.input, "rb") as f:
-        lines = f.readlines()
+        lines = [l for l in f.readlines() if not l.startswith(b"#")]  # comments are not sent
     if a.stop_after > 0:
         lines = lines[: a.stop_after]
     rng = random.Random(a.fuzz) if a.fuzz is not None else None
