@@ -71,6 +71,16 @@ if(EXISTS /usr/games/JSBSim AND EXISTS /usr/share/games/flightgear/Aircraft/c172
   # Labelled long: under the sanitizers the bridge falls behind JSBSim's full-speed stream.
   set_tests_properties(Live.JsbsimStreamsIntoTheBridge PROPERTIES RUN_SERIAL TRUE TIMEOUT 300 LABELS long)
 endif()
+# And with a running FlightGear, where its package and Xvfb are installed (skipped when
+# FlightGear itself does not start).
+find_program(XVFB_RUN xvfb-run)
+if(XVFB_RUN AND EXISTS /usr/games/fgfs)
+  add_test(NAME Live.FlightgearStreamsIntoTheBridge
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/flightgear_live.sh $<TARGET_FILE:washout-cli>
+                   ${PROJECT_SOURCE_DIR}/tools)
+  set_tests_properties(Live.FlightgearStreamsIntoTheBridge PROPERTIES
+                       RUN_SERIAL TRUE TIMEOUT 400 LABELS long SKIP_RETURN_CODE 77)
+endif()
 
 set(cli_dir ${CMAKE_CURRENT_BINARY_DIR}/cli)
 file(MAKE_DIRECTORY ${cli_dir})

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <random>
@@ -338,6 +339,37 @@ TEST(Live, FlightgearProtocolDecodesAsTheJsbsimStream) {
   EXPECT_EQ(fg.decode("0,0,0,0,0,0,0,0,0,-32,0,0\n").kind, live::Decoded::Kind::kGarbage);
   EXPECT_EQ(live::Decoder(live::HostFormat::kJsbsim).decode(lines[5]).kind,
             live::Decoded::Kind::kUnlabelled);
+}
+
+// FlightGear's /accelerations/pilot/* against the recorded flight: the c172p holds its
+// height in a turn that steepens to 47 deg of bank, where the specific force reaches
+// -1.4 g in z.  Converted with JSBSim's signs, the inertial vertical acceleration stays
+// near zero (with the opposite sign it would be near 2 g), and the horizontal one is the
+// turn's centripetal acceleration, g tan(phi), to within what the climb and the
+// sideslip leave.
+TEST(Live, FlightgearSpecificForceHasJsbsimSigns) {
+  std::ifstream in(std::string(WASHOUT_DATA_DIR) + "/flightgear/c172p-turn.udp.txt");
+  live::Decoder fg(live::HostFormat::kFlightgear);
+  double sum_z = 0, worst_horizontal = 0;
+  int n = 0;
+  for (std::string l; std::getline(in, l);) {
+    if (l[0] == '#') continue;
+    const live::Decoded d = fg.decode(l);
+    ASSERT_EQ(d.kind, live::Decoded::Kind::kFrame);
+    if (d.frame.t < 20) continue;  // settled
+    const AircraftSampled& a = d.frame.sample;
+    sum_z += a.accel.z();
+    const double centripetal = 32.2 * std::tan(a.attitude.phi);
+    worst_horizontal = std::max(worst_horizontal,
+                                std::abs(a.accel.head<2>().norm() - std::abs(centripetal)));
+    ++n;
+  }
+  ASSERT_GT(n, 500);
+  std::printf("%d settled frames: mean vertical inertial acceleration %.3f ft/s^2, horizontal "
+              "within %.3f ft/s^2 of g tan(phi)\n",
+              n, sum_z / n, worst_horizontal);
+  EXPECT_LT(std::abs(sum_z / n), 2.0);
+  EXPECT_LT(worst_horizontal, 4.0);
 }
 
 // The binary packet, read back byte by byte as a platform would.

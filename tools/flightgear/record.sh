@@ -6,7 +6,8 @@
 #   tools/flightgear/record.sh --live WASHOUT_CLI LOG.csv [SECONDS]
 # FlightGear starts in the air at 5000 ft, 100 kt, with a little aileron held (a slow
 # turn that steepens); the first ~25 s are its start-up (frames with time 0 and gravity
-# 0 until its flight model runs, which the bridge counts as garbage).  The recipe (Xvfb,
+# 0 until its flight model runs, which the bridge counts as garbage); the bridge waits
+# 60 s for its first frame.  The recipe (Xvfb,
 # software GL, dbus, everything optional disabled) is the one that did not crash here.
 # FG_ROOT is a folder of links to the installed one with our protocol added to Protocol/.
 set -euo pipefail
@@ -27,7 +28,7 @@ cp "$here/../../data/flightgear/washout.xml" "$work/root/Protocol/"
 if [ -n "$live" ]; then
   "$cli" live --listen "127.0.0.1:$port" --format flightgear --machine report-gantry \
     --preset landing-case1-stable --h 0.008333333333333333 --watchdog 1.5 --log "$out" \
-    --idle-timeout 20 \
+    --idle-timeout 60 \
     > "$work/live.out" 2> "$work/live.err" &
 else
   "$here/../udp/record.py" "127.0.0.1:$port" "$out" --idle 60 &
