@@ -262,7 +262,7 @@ TEST(Live, PausedHostFreezesAndResumes) {
   const std::vector<std::string> lines = datagrams();
   for (std::size_t i = 0; i < lines.size(); ++i) {
     f.send(lines[i]);
-    if (i == 3000) {  // 25 s into the turn
+    if (i == 3000) {                   // 25 s into the turn
       for (int r = 0; r < 360; ++r) {  // three seconds of the same frame
         f.frame_time();
         f.send(lines[i]);
@@ -360,14 +360,15 @@ TEST(Live, FlightgearSpecificForceHasJsbsimSigns) {
     const AircraftSampled& a = d.frame.sample;
     sum_z += a.accel.z();
     const double centripetal = 32.2 * std::tan(a.attitude.phi);
-    worst_horizontal = std::max(worst_horizontal,
-                                std::abs(a.accel.head<2>().norm() - std::abs(centripetal)));
+    worst_horizontal =
+        std::max(worst_horizontal, std::abs(a.accel.head<2>().norm() - std::abs(centripetal)));
     ++n;
   }
   ASSERT_GT(n, 500);
-  std::printf("%d settled frames: mean vertical inertial acceleration %.3f ft/s^2, horizontal "
-              "within %.3f ft/s^2 of g tan(phi)\n",
-              n, sum_z / n, worst_horizontal);
+  std::printf(
+      "%d settled frames: mean vertical inertial acceleration %.3f ft/s^2, horizontal "
+      "within %.3f ft/s^2 of g tan(phi)\n",
+      n, sum_z / n, worst_horizontal);
   EXPECT_LT(std::abs(sum_z / n), 2.0);
   EXPECT_LT(worst_horizontal, 4.0);
 }

@@ -750,10 +750,11 @@ int cmd_live(const washout::live::Options& options, const washout::live::Endpoin
   std::printf(
       "datagrams %zu: frames %zu, labels %zu, garbage %zu, truncated %zu, unlabelled %zu, "
       "duplicate %zu, late %zu, paused %zu, ignored %zu (of the frames: off-step %zu, refused "
-      "%zu); steps filled %zu, without a frame %zu; time jumps %zu; frame-rate changes %zu; watchdog parks %zu; commands sent %zu\n",
+      "%zu); steps filled %zu, without a frame %zu; time jumps %zu; frame-rate changes %zu; "
+      "watchdog parks %zu; commands sent %zu\n",
       n.datagrams, n.frames, n.labels, n.garbage, n.truncated, n.unlabelled, n.duplicate, n.late,
-      n.paused, n.ignored, n.off_step, n.refused, n.filled, n.idle_steps, n.jumps, n.rate_changes, n.watchdog_parks,
-      n.commands);
+      n.paused, n.ignored, n.off_step, n.refused, n.filled, n.idle_steps, n.jumps, n.rate_changes,
+      n.watchdog_parks, n.commands);
   const washout::live::Percentiles l = washout::live::percentiles(bridge.latencies());
   std::printf(
       "latency, frame received to command sent: p50 %.3f ms, p99 %.3f ms, max %.3f ms "

@@ -217,10 +217,7 @@ void Bridge::accept(const Decoded& d, double now) {
     case V::kDuplicate:
       ++counts_.duplicate;
       // The host's time stopped: two repeats or more, or FlightGear's flag, is a pause.
-      if ((++duplicates_in_a_row_ >= 2 || d.paused) &&
-          (st == MachineState::kRunning || st == MachineState::kEngaging)) {
-        if (session_->freeze() == Status::kOk) event("host paused: frozen");
-      }
+      if (++duplicates_in_a_row_ >= 2 || d.paused) pause();
       return;
     case V::kLate: ++counts_.late; return;
     case V::kOffStep:
@@ -231,9 +228,7 @@ void Bridge::accept(const Decoded& d, double now) {
   duplicates_in_a_row_ = 0;
   if (d.paused) {
     ++counts_.paused;
-    if ((st == MachineState::kRunning || st == MachineState::kEngaging) &&
-        session_->freeze() == Status::kOk)
-      event("host paused: frozen");
+    pause();
     return;
   }
   if (session_->state() == MachineState::kFrozen && session_->resume() == Status::kOk) {
@@ -248,9 +243,8 @@ void Bridge::accept(const Decoded& d, double now) {
       slow_ = !slow_;
       against_ = 0;
       ++counts_.rate_changes;
-      event(slow_ ? "host frame rate changed: about " +
-                        io::format_double(1.0 / (*h_ * double(n))) + " Hz, each frame fills " +
-                        std::to_string(n) + " steps of the pipeline"
+      event(slow_ ? "host frame rate changed: about " + io::format_double(1.0 / (*h_ * double(n))) +
+                        " Hz, each frame fills " + std::to_string(n) + " steps of the pipeline"
                   : std::string("host frame rate back to the pipeline's step"));
     }
   } else {
@@ -278,6 +272,14 @@ void Bridge::step(const replay::Frame& f, double now) {
   last_frame_time_ = f.t;
   unsent_since_ = now;
   idling_ = false;
+}
+
+void Bridge::pause() {
+  const MachineState st = session_->state();
+  if ((st == MachineState::kRunning || st == MachineState::kEngaging) &&
+      session_->freeze() == Status::kOk) {
+    event("host paused: frozen");
+  }
 }
 
 void Bridge::park(const char* why) {

@@ -23,8 +23,8 @@
 /// slows within its limits instead of stopping dead on a held pose.
 ///
 /// Machine states (pipeline.hpp): engage on the first frame; freeze when the host
-/// pauses (FlightGear: its freeze flag; JSBSim: its time stops, two frames or more
-/// with the same time) and resume when its time moves on; park (fade to neutral within
+/// pauses (FlightGear: its freeze flag; JSBSim: its time stops, a frame's time repeated
+/// twice or more) and resume when its time moves on; park (fade to neutral within
 /// the limits) when the host has been silent for the watchdog time, on `interrupt`
 /// (SIGINT) or at the idle timeout; after a park that the host outlives, engage anew.
 
@@ -165,6 +165,7 @@ class Bridge {
   void accept(const Decoded& d, double now);
   void step(const replay::Frame& f, double now);
   void event(const std::string& line);
+  void pause();  // freeze, if running or engaging
   void park(const char* why);
 
   Options options_;
@@ -181,8 +182,8 @@ class Bridge {
   std::optional<double> last_arrival_;
   std::optional<double> unsent_since_;  // arrival of the newest frame not yet sent
   double idle_clock_ = 0.0;             // wall time the idle steps have reached
-  bool slow_ = false;  // frames several steps apart
-  int against_ = 0;    // frames in a row that say otherwise
+  bool slow_ = false;                   // frames several steps apart
+  int against_ = 0;                     // frames in a row that say otherwise
   int duplicates_in_a_row_ = 0;
   bool interrupted_ = false, done_ = false, gravity_said_ = false, idling_ = false;
   double host_dt_ = 0.0;  // the host's last frame interval, s

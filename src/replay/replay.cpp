@@ -69,7 +69,7 @@ std::size_t JsbsimColumns::last() const {
 
 namespace {
 // The live bridge's FlightGear protocol, in its order (data/flightgear/washout.xml).
-const std::vector<std::string> kFlightgearFields = {"t", "phi", "theta", "psi", "p",  "q",
+const std::vector<std::string> kFlightgearFields = {"t", "phi", "theta", "psi", "p", "q",
                                                     "r", "fx",  "fy",    "fz",  "g", "frozen"};
 
 io::CsvReader open_csv(const std::string& path, InputFormat format) {
@@ -102,7 +102,10 @@ JsbsimColumns columns_of(const io::CsvReader& csv, InputFormat format) {
 }  // namespace
 
 FrameReader::FrameReader(const std::string& path, std::optional<double> step, InputFormat format)
-    : csv_(open_csv(path, format)), format_(format), c_(columns_of(csv_, format)), uniform_check_(!step.has_value()) {
+    : csv_(open_csv(path, format)),
+      format_(format),
+      c_(columns_of(csv_, format)),
+      uniform_check_(!step.has_value()) {
   if (format_ == InputFormat::kReplay) {
     c_x_ = csv_.find_column("x");
     c_y_ = csv_.find_column("y");
