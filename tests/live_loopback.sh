@@ -63,7 +63,7 @@ grep -q "parking: interrupted" "$dir/interrupted.err" && grep -q "^washout live:
   { cat "$dir/interrupted.err"; exit 1; }
 echo "4: SIGINT parked the machine, exit 0"
 
-# 5: FlightGear's stream, its frames 5 to 120 flight-model steps apart.
+# 5: FlightGear's stream, its frames 7 to 120 flight-model steps apart.
 port=$((port + 2))
 fg="$data/flightgear/c172p-turn.udp.txt"
 h=0.008333333333333333

@@ -195,7 +195,7 @@ INSTANTIATE_TEST_SUITE_P(Builtin, LiveOnMachine,
                          ::testing::Values(report_gantry(), hexapod_generic()),
                          test::machine_test_name);
 
-// A real FlightGear flight (data/flightgear/c172p-turn.udp.txt): its frames are 5 to 120
+// A real FlightGear flight (data/flightgear/c172p-turn.udp.txt): its frames are 7 to 120
 // of its flight model's 1/120-s steps apart.  Through the bridge at that step, the log
 // is the offline replay of the same file (frames placed on the step grid the same way),
 // every step within the machine's limits, and silence parks it to neutral.
