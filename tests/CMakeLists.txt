@@ -72,7 +72,7 @@ if(EXISTS /usr/games/JSBSim AND EXISTS /usr/share/games/flightgear/Aircraft/c172
   set_tests_properties(Live.JsbsimStreamsIntoTheBridge PROPERTIES RUN_SERIAL TRUE TIMEOUT 300 LABELS long)
 endif()
 # And with a running FlightGear, where its package and Xvfb are installed (skipped when
-# FlightGear itself does not start).
+# FlightGear flies fewer than 50 frames: it is not always stable here).
 find_program(XVFB_RUN xvfb-run)
 if(XVFB_RUN AND EXISTS /usr/games/fgfs)
   add_test(NAME Live.FlightgearStreamsIntoTheBridge
