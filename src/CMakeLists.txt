@@ -67,9 +67,21 @@ else()
 endif()
 washout_add_warnings(washout_tune)
 
+# The offline optimum (src/optimum): NLopt's L-BFGS on the referee with an exact gradient.
+# The judge (src/optimum/judge): every washout and the optimum on a flight.
+add_library(washout_optimum STATIC optimum/optimum.cpp optimum/judge.cpp)
+target_include_directories(washout_optimum PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/optimum)
+if(TARGET NLopt::nlopt_cxx)
+  target_link_libraries(washout_optimum PUBLIC washout_replay washout_tune PRIVATE NLopt::nlopt_cxx)
+else()
+  target_link_libraries(washout_optimum PUBLIC washout_replay washout_tune PRIVATE NLopt::nlopt)
+endif()
+washout_add_warnings(washout_optimum)
+
 add_executable(washout-cli cli/main.cpp)
 set_target_properties(washout-cli PROPERTIES OUTPUT_NAME washout)
-target_link_libraries(washout-cli PRIVATE washout_replay washout_live washout_tune CLI11::CLI11
+target_link_libraries(washout-cli PRIVATE washout_replay washout_live washout_tune washout_optimum
+                      CLI11::CLI11
                       Threads::Threads)
 target_compile_definitions(washout-cli PRIVATE
   WASHOUT_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools" WASHOUT_DATA_DIR="${PROJECT_SOURCE_DIR}/data")

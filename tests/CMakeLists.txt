@@ -143,6 +143,8 @@ washout_cli_test(Omct CMD ${cli} omct --machine hexapod-generic --preset landing
                  CONTAINS_FILE ${cli_dir}/omct/omct.csv CONTAINS_REGEX "^test,input,output,omega,gain,gain_db,phase_deg,amplitude\npitch-pitch,pitch,q,0[.]1,")
 washout_cli_test(OmctNeedsAMachine EXPECT_FAIL CMD ${cli} omct --preset landing-case2-stable --out ${cli_dir}/omct_no
                  REGEX "--machine")
+add_test(NAME CLI.OptimumIsScoredAsTheOptimiserScoredIt
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/optimum_cli.sh ${cli} ${data} ${cli_dir}/optimum)
 add_test(NAME CLI.TunedPresetReplays
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tune_cli.sh ${cli} ${data} ${cli_dir}/tune)
 washout_cli_test(ReplayOnHexapodSummary CMD ${cli} replay ${data}/jsbsim/steep-turn.jsbsim.csv --format jsbsim
@@ -232,6 +234,15 @@ gtest_discover_tests(washout_fit_test DISCOVERY_TIMEOUT 60 TEST_FILTER "${fit_sw
 # Host conventions, against constructions and the recorded JSBSim logs of data/jsbsim/.
 washout_add_data_test(hosts_test washout_replay)
 washout_add_data_test(tune_test washout_tune)
+
+# The offline optimum (src/optimum); the test against every washout on every task and
+# JSBSim flight is "long" (left out of the sanitizer run).
+washout_add_data_test(optimum_test washout_optimum NO_DISCOVERY)
+target_link_libraries(optimum_test PRIVATE washout_tune)
+set(optimum_sweep "*NoWashoutBeatsIt*")
+gtest_discover_tests(optimum_test DISCOVERY_TIMEOUT 60 TEST_FILTER "-${optimum_sweep}")
+gtest_discover_tests(optimum_test DISCOVERY_TIMEOUT 60 TEST_FILTER "${optimum_sweep}"
+                     PROPERTIES LABELS long TIMEOUT 1200)
 
 # Machine files (src/machine).
 washout_add_data_test(machine_file_test washout_machine_file)

@@ -40,7 +40,7 @@ TEST(Referee, APerfectCueScoresZero) {
   test::Manoeuvre m;
   for (int k = 0; k < 400; ++k) {
     const AircraftSampled s = m.sample(k * h);
-    const SensedMotion<double> a = sense(C_body_inertial(s.attitude), s.accel, s.omega, g);
+    const SensedMotion<double> a = aircraft_motion(s, g);
     r.add(a, a);
   }
   const PerceivedError e = r.result();
@@ -85,7 +85,7 @@ TEST(Referee, RawErrorAgainstAStillCabIsLinear) {
   for (int k = 0; k < 400; ++k) {
     const AircraftSampled s = m.sample(k * h);
     // Rates and the specific force's deviation from 1 g, doubled.
-    SensedMotion<double> a = sense(C_body_inertial(s.attitude), s.accel, s.omega, g), a2 = a;
+    SensedMotion<double> a = aircraft_motion(s, g), a2 = a;
     a2.omega *= 2;
     a2.alpha = 2 * (a.alpha + Vector3d(0, 0, g)) - Vector3d(0, 0, g);
     once.add(a, neutral_cab(g));

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <complex>
+#include <random>
 #include <vector>
 
 namespace washout {
@@ -182,6 +183,52 @@ TEST(Vestibular, BadModelsAreRefused) {
   m.force_threshold.x() = NAN;
   EXPECT_THROW(m.validate(), std::invalid_argument);
   EXPECT_THROW(Vestibular(VestibularModel::telban_cardullo_2005(), 0, 32.2), std::invalid_argument);
+}
+
+// The adjoint (what the offline optimum's gradient runs backward) is the transpose of
+// the run from rest: Σ_k w_k·y_k = Σ_j adjoint(w)_j·u_j for the linear map u = (ω, β) → y.
+TEST(Vestibular, AdjointIsTheTransposeOfTheRun) {
+  const double h = 0.01, g = 32.174;
+  const VestibularModel model = VestibularModel::telban_cardullo_2005();
+  std::mt19937 rng(3);
+  std::normal_distribution<double> n(0.0, 1.0);
+  const std::size_t steps = 2000;
+  std::vector<double> u(6 * steps), w(6 * steps), out(6 * steps);
+  for (double& x : u) x = n(rng);
+  for (double& x : w) x = n(rng);
+  Vestibular v(model, h, g);
+  double wy = 0.0;
+  for (std::size_t k = 0; k < steps; ++k) {
+    const Vector3d omega(u[6 * k], u[6 * k + 1], u[6 * k + 2]);
+    const Vector3d beta(u[6 * k + 3], u[6 * k + 4], u[6 * k + 5]);
+    const Perceived y = v.step(omega, beta - Vector3d(0, 0, g));  // α = β − g⃗
+    for (int i = 0; i < 3; ++i) {
+      wy += w[6 * k + static_cast<std::size_t>(i)] * y.omega[i] +
+            w[6 * k + 3 + static_cast<std::size_t>(i)] * y.force[i];
+    }
+  }
+  v.adjoint(w.data(), out.data(), steps);
+  double ux = 0.0, scale = 0.0;
+  for (std::size_t j = 0; j < u.size(); ++j) {
+    ux += out[j] * u[j];
+    scale += std::abs(out[j] * u[j]);
+  }
+  EXPECT_NEAR(wy, ux, 1e-12 * scale);
+  // And one impulse: the adjoint of a unit weight at step k on channel i, read at step
+  // j < k, is the response at k to a unit input at j.
+  Vestibular one(model, h, g);
+  std::vector<double> w1(6 * 50, 0.0), o1(6 * 50);
+  w1[6 * 40 + 4] = 1.0;  // f̂_y at step 40
+  one.adjoint(w1.data(), o1.data(), 50);
+  Vestibular pulse(model, h, g);
+  double y40 = 0.0;
+  for (std::size_t k = 0; k <= 40; ++k) {
+    const Perceived y =
+        pulse.step(Vector3d::Zero(), Vector3d(0, k == 10 ? 1.0 : 0.0, 0) - Vector3d(0, 0, g));
+    if (k == 40) y40 = y.force.y();
+  }
+  EXPECT_NEAR(o1[6 * 10 + 4], y40, 1e-15);
+  EXPECT_EQ(o1[6 * 40 + 4], 0.0);  // strictly proper: no output from the input of its own step
 }
 
 }  // namespace

@@ -59,14 +59,28 @@ struct AngleTrig {
   Scalar s_phi{0}, c_phi{1}, s_theta{0}, c_theta{1}, s_psi{0}, c_psi{1};
 
   AngleTrig() = default;  ///< all angles zero
+  /// sin and cos found by argument-dependent lookup as well, so that a Scalar with its
+  /// own (an automatic-differentiation type: src/optimum) evaluates C and F too.
   template <class Angles>
   explicit AngleTrig(const Angles& a)
-      : s_phi(std::sin(a.phi)),
-        c_phi(std::cos(a.phi)),
-        s_theta(std::sin(a.theta)),
-        c_theta(std::cos(a.theta)),
-        s_psi(std::sin(a.psi)),
-        c_psi(std::cos(a.psi)) {}
+      : s_phi(sine(a.phi)),
+        c_phi(cosine(a.phi)),
+        s_theta(sine(a.theta)),
+        c_theta(cosine(a.theta)),
+        s_psi(sine(a.psi)),
+        c_psi(cosine(a.psi)) {}
+
+ private:
+  template <class T>
+  static Scalar sine(const T& x) {
+    using std::sin;
+    return sin(x);
+  }
+  template <class T>
+  static Scalar cosine(const T& x) {
+    using std::cos;
+    return cos(x);
+  }
 };
 
 /// Direction-cosine matrix C(λ), inertial to body, pitch-yaw-roll.  Report eq. (2.2).

@@ -86,6 +86,12 @@ template <class T, std::size_t N>
 /// The limit stage of one machine at one step h.  Allocates nothing after construction.
 class LimitStage {
  public:
+  /// A hexapod's poses the stage sends are well away from the singular ones, where the
+  /// legs no longer fix the pose: the Jacobian's determinant at least kDexterity of
+  /// neutral's (at the edge of the legs' reach it falls toward zero, and forward
+  /// kinematics with it).
+  static constexpr double kDexterity = 0.25;
+
   LimitStage(const Machine& machine, double h)
       : m_((machine.validate(), machine)),
         h_(h),
@@ -172,10 +178,7 @@ class LimitStage {
   }
 
   // Inside the static workspace: every leg within its stroke, every angle within bounds,
-  // and well away from the singular poses, where the legs no longer fix the pose: the
-  // Jacobian's determinant at least kDexterity of neutral's (at the edge of the legs'
-  // reach it falls toward zero, and forward kinematics with it).
-  static constexpr double kDexterity = 0.25;
+  // and well away from the singular poses (kDexterity).
   [[nodiscard]] bool inside_workspace(const Pose& p, const Vector6d& L) const {
     const Hexapod& hx = m_.hexapod;
     return L.allFinite() && (L.array() >= hx.leg_min).all() && (L.array() <= hx.leg_max).all() &&

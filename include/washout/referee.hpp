@@ -20,6 +20,7 @@
 #include <cmath>
 
 #include "washout/machine.hpp"
+#include "washout/sample.hpp"
 #include "washout/sensed.hpp"
 #include "washout/vestibular.hpp"
 
@@ -109,6 +110,13 @@ class Referee {
   std::array<Sums, 6> sums_{};
   long rows_ = 0;
 };
+
+/// The aircraft's sensed motion at the pilot's seat, from a sample: α = C(λ*_A)(r̈_A − g⃗)
+/// and its body rates (eq. 2.100).  What the referee compares the cab with.
+[[nodiscard]] inline SensedMotion<double> aircraft_motion(const AircraftSample<double>& s,
+                                                          double g) {
+  return sense(C_body_inertial(s.attitude), s.accel, s.omega, g);
+}
 
 /// The cab held at neutral: at rest, upright, α = (0, 0, −g).  Scored against it, a
 /// washout's E_fixed is what no motion at all gives.

@@ -19,6 +19,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 
@@ -123,6 +124,22 @@ class ModalFilter {
   }
   void reset() { x_.fill(0.0); }
 
+  /// The adjoint (transpose) of a run from rest: for the outputs y_0 … y_{n−1} of
+  /// `step` on inputs u_0 … u_{n−1} and weights w_k, out_j = Σ_k w_k ∂y_k/∂u_j.  With
+  /// y_k = Σ_i r_i x_{i,k} and x_{i,k+1} = a_i x_{i,k} + b_i u_k from x_{i,0} = 0,
+  /// ∂y_k/∂u_j = Σ_i r_i b_i a_i^{k−1−j} for k > j, so out_j = Σ_i r_i b_i μ_{i,j} with
+  /// μ_{i,j} = w_{j+1} + a_i μ_{i,j+1}, μ_{i,n−1} = 0: one pass backward in time.
+  /// `w` and `out` are read and written at stride `stride` (doubles).
+  void adjoint(const double* w, double* out, std::size_t n, std::size_t stride = 1) const {
+    std::array<double, N> mu{};
+    for (std::size_t j = n; j-- > 0;) {
+      double o = 0.0;
+      for (int i = 0; i < N; ++i) o += at(r_, i) * at(b_, i) * at(mu, i);
+      out[j * stride] = o;
+      for (int i = 0; i < N; ++i) at(mu, i) = w[j * stride] + at(a_, i) * at(mu, i);
+    }
+  }
+
  private:
   static double& at(std::array<double, N>& v, int i) { return v[static_cast<std::size_t>(i)]; }
   static double at(const std::array<double, N>& v, int i) { return v[static_cast<std::size_t>(i)]; }
@@ -182,6 +199,16 @@ class Vestibular {
       out.force[i] = otoliths_[static_cast<std::size_t>(i)].step(beta[i]);
     }
     return out;
+  }
+
+  /// The adjoint of a run from rest (ModalFilter::adjoint) of all six channels: `w` holds
+  /// n rows of weights on the perceived (ω̂_x, ω̂_y, ω̂_z, f̂_x, f̂_y, f̂_z) of `step`, `out`
+  /// receives n rows of the gradient on its inputs (ω, α) (β = α + g⃗: ∂/∂α = ∂/∂β).
+  void adjoint(const double* w, double* out, std::size_t n) const {
+    for (std::size_t i = 0; i < 3; ++i) {
+      canals_[i].adjoint(w + i, out + i, n, 6);
+      otoliths_[i].adjoint(w + 3 + i, out + 3 + i, n, 6);
+    }
   }
 
  private:

@@ -9,8 +9,13 @@
 //   washout tune INPUT.csv... --machine NAME|FILE --preset NAME -o PRESET.json [--hold-out F...]
 //   washout omct --machine NAME|FILE [--preset NAME] [parameter options] [--out DIR]
 //   washout score INPUT.csv COMMANDS.csv --machine NAME|FILE [--summary FILE.json]
+//                 [--optimum OPT.json]
+//   washout optimum INPUT.csv --machine NAME|FILE -o OUTPUT.csv [--summary FILE.json]
+//   washout judge [--out DIR] [--data DIR] [--threads N] [--no-figures]
 //   washout live --listen HOST:PORT --format jsbsim|flightgear --machine NAME|FILE [--send
 //                HOST:PORT] [--rate HZ] [--log FILE.csv] [--idle-timeout S] [parameter options]
+
+#include <unistd.h>
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -23,15 +28,18 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include "csv.hpp"
+#include "judge.hpp"
 #include "live.hpp"
 #include "machine_file.hpp"
 #include "omct.hpp"
+#include "optimum.hpp"
 #include "preset_file.hpp"
 #include "replay.hpp"
 #include "tune.hpp"
@@ -77,7 +85,17 @@ void print_limited(const washout::replay::Summary& s) {
   }
 }
 
-void write_summary(const std::string& path, const washout::replay::Summary& s) {
+// The summary as JSON; with the offline optimum's summary (`--optimum`), E_opt and the
+// normalised score in it, and printed.
+void write_summary(const std::string& path, washout::replay::Summary s,
+                   const std::string& optimum_json) {
+  if (!optimum_json.empty()) {
+    s.optimum_total = washout::replay::read_optimum_total(optimum_json, s.machine, s.rows);
+    const auto n = washout::replay::normalised_score(s.perceived.total, s.perceived_fixed.total,
+                                                     s.optimum_total);
+    std::printf("normalised score (E - E_opt)/(E_fixed - E_opt) = %s (E_opt %.4f)\n",
+                n ? std::to_string(*n).c_str() : "undefined", *s.optimum_total);
+  }
   if (path.empty()) return;
   washout::io::AtomicFile f(path);
   washout::replay::write_summary_json(f.stream(), s);
@@ -280,8 +298,8 @@ void print_yardsticks(const washout::replay::Summary& s) {
 
 int cmd_replay(const std::string& input, const std::string& output, const ParameterOptions& po,
                const std::string& plot, std::optional<double> fit_limit,
-               const std::string& summary_json, const std::string& algorithm,
-               const ClassicalOptions& classical) {
+               const std::string& summary_json, const std::string& optimum_json,
+               const std::string& algorithm, const ClassicalOptions& classical) {
   const std::optional<washout::Machine> machine = load_machine(po.machine);
   if (const std::string a = po.file_algorithm(); !a.empty() && a != algorithm)
     throw CLI::ValidationError("--preset-file", po.preset_file + " is a preset of the " + a +
@@ -297,7 +315,7 @@ int cmd_replay(const std::string& input, const std::string& output, const Parame
         washout::replay::replay_classical([&](washout::replay::Frame& f) { return reader.next(f); },
                                           c, index, &out.stream(), input, machine);
     out.commit();
-    write_summary(summary_json, s);
+    write_summary(summary_json, s, optimum_json);
     print_summary(s, index);
     print_yardsticks(s);
     print_limited(s);
@@ -328,7 +346,7 @@ int cmd_replay(const std::string& input, const std::string& output, const Parame
     washout::io::AtomicFile out(output);
     const auto s = washout::replay::replay(next, fitted, &out.stream(), input, machine);
     out.commit();
-    write_summary(summary_json, s);
+    write_summary(summary_json, s, optimum_json);
     print_summary(s, fitted);
     print_limited(s);
   } else {
@@ -341,7 +359,7 @@ int cmd_replay(const std::string& input, const std::string& output, const Parame
       std::ios::sync_with_stdio(false);
       const auto s = washout::replay::replay(next, p, &std::cout, input, machine);
       std::cout.flush();
-      write_summary(summary_json, s);
+      write_summary(summary_json, s, optimum_json);
       std::fprintf(stderr, "%zu rows; peak |x_c| %.3f, |y_c| %.3f, |z_c| %.3f ft\n", s.rows,
                    s.peak.x(), s.peak.y(), s.peak.z());
       return std::cout ? 0 : 1;
@@ -349,7 +367,7 @@ int cmd_replay(const std::string& input, const std::string& output, const Parame
     washout::io::AtomicFile out(output);
     const auto s = washout::replay::replay(next, p, &out.stream(), input, machine);
     out.commit();
-    write_summary(summary_json, s);
+    write_summary(summary_json, s, optimum_json);
     print_summary(s, p);
     print_limited(s);
   }
@@ -600,14 +618,15 @@ int cmd_tune(const std::vector<std::string>& inputs, const std::vector<std::stri
 // The referee on a command file: perceived error per channel, the total, and E_fixed.
 int cmd_score(const std::string& input, const std::string& commands, const std::string& format,
               std::optional<double> h_option, const std::string& machine_name,
-              const std::string& summary_json) {
+              const std::string& summary_json, const std::string& optimum_json) {
   ParameterOptions po;
   po.format = format;
   double h = 0;
   const auto frames = washout::replay::load_frames(input, h_option, &h, po.input_format());
   const washout::Machine machine = *load_machine(machine_name);
-  const washout::replay::Score s =
-      washout::replay::score(frames, h, Parameters{}.g, commands, machine);
+  washout::replay::Score s = washout::replay::score(frames, h, Parameters{}.g, commands, machine);
+  if (!optimum_json.empty())
+    s.optimum_total = washout::replay::read_optimum_total(optimum_json, s.machine, s.rows);
   std::printf("%s on %s, machine %s: %zu rows, %zu outside its limits\n", commands.c_str(),
               input.c_str(), s.machine.c_str(), s.rows, s.outside_limits);
   std::printf(
@@ -619,10 +638,234 @@ int cmd_score(const std::string& input, const std::string& commands, const std::
     std::printf("  %-3s rms %.4f peak %.4f (raw rms %.4g)\n", washout::PerceivedError::kChannels[i],
                 c.rms, c.peak, c.rms_raw);
   }
+  if (const auto n = washout::replay::normalised_score(s.perceived.total, s.perceived_fixed.total,
+                                                       s.optimum_total)) {
+    std::printf("normalised score (E - E_opt)/(E_fixed - E_opt) = %.4f (E_opt %.4f)\n", *n,
+                *s.optimum_total);
+  }
   if (!summary_json.empty()) {
     washout::io::AtomicFile f(summary_json);
     washout::replay::write_score_json(f.stream(), s);
     f.commit();
+  }
+  return 0;
+}
+
+// The offline optimum of one flight on one machine (optimum.hpp), played through the
+// pipeline like any law: the rows as replay writes them, and the summary with the
+// optimiser's record.
+int cmd_optimum(const std::string& input, const std::string& output, const std::string& format,
+                std::optional<double> h_option, const std::string& machine_name,
+                const std::string& summary_json, washout::optimum::Options o) {
+  ParameterOptions po;
+  po.format = format;
+  double h = 0;
+  const auto frames = washout::replay::load_frames(input, h_option, &h, po.input_format());
+  const washout::Machine machine = *load_machine(machine_name);
+  const double g = Parameters{}.g;
+  o.progress = [](int round, int evaluations, double E) {
+    if (evaluations % 25 == 0)
+      std::fprintf(stderr, "\roptimum: penalty round %d, %d evaluations, E %.4f", round,
+                   evaluations, E);
+  };
+  const washout::optimum::Result r = washout::optimum::solve(frames, h, g, machine, o);
+  std::fprintf(stderr, "\n");
+  washout::io::AtomicFile out(output);
+  washout::replay::CsvSink sink(out.stream());
+  washout::replay::Session session(washout::PlaybackLaw(r.law, h, g), Parameters{}, machine, &sink,
+                                   input);
+  for (const washout::replay::Frame& f : frames) session.frame(f);
+  out.commit();
+  washout::replay::Summary s = session.summary();
+  s.optimum_total = s.perceived.total;
+  std::printf(
+      "%s on %s: offline optimum E %.4f thresholds (optimiser %.4f, tolerance %.2g), cab held "
+      "at neutral %.4f\n",
+      input.c_str(), machine.name.c_str(), s.perceived.total, r.total, r.tolerance,
+      s.perceived_fixed.total);
+  std::printf(
+      "%zu variables, %d evaluations in %d penalty rounds, %.1f s (%s); largest excursion "
+      "beyond a limit %.3g of it; %zu rows limited\n",
+      r.variables, r.evaluations, r.rounds, r.seconds, r.stop.c_str(), r.violation, s.limited_rows);
+  if (!summary_json.empty()) {
+    std::ostringstream os;
+    washout::replay::write_summary_json(os, s);
+    nlohmann::json j = nlohmann::json::parse(os.str());
+    j["optimum"] = {{"solver", "NLopt LD_LBFGS, quadratic penalty on the limits"},
+                    {"optimiser_total", r.total},
+                    {"tolerance", r.tolerance},
+                    {"gradient_norm", r.gradient_norm},
+                    {"ftol_rel", o.ftol_rel},
+                    {"knot_spacing", o.knot_spacing},
+                    {"margin", o.margin},
+                    {"variables", r.variables},
+                    {"evaluations", r.evaluations},
+                    {"penalty_rounds", r.rounds},
+                    {"seconds", r.seconds},
+                    {"stop", r.stop},
+                    {"violation", r.violation},
+                    {"warm_start", false}};
+    washout::io::AtomicFile f(summary_json);
+    f.stream() << j.dump(2) << '\n';
+    f.commit();
+  }
+  std::printf("wrote %s\n", output.c_str());
+  return 0;
+}
+
+// Every washout and the optimum on every task and JSBSim flight, on both built-in
+// machines (judge.hpp): judge.csv, judge.md (the table of docs/comparison.md), perceived
+// motion figures, and the OMCT of the best quasi-optimum and the best classical.
+int cmd_judge(const std::string& out_dir, std::string data_dir, unsigned threads, bool figures) {
+  if (!fs::exists(fs::path(data_dir) / "tracking.csv")) data_dir = WASHOUT_DATA_DIR;
+  std::vector<std::string> files = {"tracking.csv", "landing.csv", "pullup.csv"};
+  std::vector<std::string> jsbsim;
+  for (const auto& e : fs::directory_iterator(fs::path(data_dir) / "jsbsim")) {
+    const std::string name = e.path().filename().string();
+    if (name.size() > 11 && name.substr(name.size() - 11) == ".replay.csv")
+      jsbsim.push_back("jsbsim/" + name);
+  }
+  std::sort(jsbsim.begin(), jsbsim.end());
+  files.insert(files.end(), jsbsim.begin(), jsbsim.end());
+  struct Case {
+    std::string file;
+    washout::Machine machine;
+  };
+  std::vector<Case> cases;
+  for (const std::string& f : files)
+    for (const washout::Machine& m : washout::builtin_machines()) cases.push_back({f, m});
+  std::vector<washout::judge::Verdict> verdicts(cases.size());
+  std::vector<double> steps(cases.size());
+  std::atomic<std::size_t> next{0}, done{0};
+  const auto start = std::chrono::steady_clock::now();
+  auto work = [&] {
+    for (std::size_t i; (i = next++) < cases.size();) {
+      washout::tune::Flight f{cases[i].file, {}, 0};
+      f.frames =
+          washout::replay::load_frames((fs::path(data_dir) / f.name).string(), std::nullopt, &f.h);
+      steps[i] = f.h;
+      verdicts[i] = washout::judge::judge(f, cases[i].machine, data_dir, {}, figures);
+      std::fprintf(stderr, "\rjudge: %zu of %zu flights and machines", ++done, cases.size());
+    }
+  };
+  std::vector<std::thread> pool;
+  const unsigned n = threads > 0 ? threads : std::max(1u, std::thread::hardware_concurrency());
+  for (unsigned t = 0; t < n; ++t) pool.emplace_back(work);
+  for (std::thread& t : pool) t.join();
+  std::fprintf(stderr, "\n");
+  fs::create_directories(out_dir);
+  // The table: normalised score per washout (E in parentheses), E_fixed and E_opt.
+  const char* columns[] = {"report row", "stabilised row", "tuned quasi-optimum", "classical",
+                           "tuned classical"};
+  std::ostringstream md;
+  md << "| flight | machine | E_fixed | E_opt (optimiser time) |";
+  for (const char* c : columns) md << ' ' << c << " |";
+  md << "\n|---|---|---|---|---|---|---|---|---|\n";
+  washout::io::AtomicFile csv((fs::path(out_dir) / "judge.csv").string());
+  csv.stream() << "flight,machine,washout,E,E_fixed,E_opt,normalised_score\n";
+  std::map<std::string, std::pair<double, int>> mean;  // by column: Σ score, count
+  for (const washout::judge::Verdict& v : verdicts) {
+    char head[160];
+    std::snprintf(head, sizeof head, "| %s | %s | %.3f | %.3f (%.0f s) |", v.flight.c_str(),
+                  v.machine.c_str(), v.E_fixed, v.E_opt, v.optimum.seconds);
+    md << head;
+    csv.stream() << v.flight << ',' << v.machine << ",optimum," << v.E_opt << ',' << v.E_fixed
+                 << ',' << v.E_opt << ",0\n";
+    for (std::size_t k = 0; k < v.scores.size(); ++k) {
+      const washout::judge::Score& sc = v.scores[k];
+      char cell[96];
+      if (sc.normalised) {
+        std::snprintf(cell, sizeof cell, " %.2f (%.3f) |", *sc.normalised, sc.E);
+        mean[columns[k]].first += *sc.normalised;
+        ++mean[columns[k]].second;
+      } else {
+        std::snprintf(cell, sizeof cell, " – (%.3f) |", sc.E);
+      }
+      md << cell;
+      csv.stream() << v.flight << ',' << v.machine << ",\"" << sc.name << "\"," << sc.E << ','
+                   << v.E_fixed << ',' << v.E_opt << ',';
+      if (sc.normalised) csv.stream() << *sc.normalised;
+      csv.stream() << '\n';
+    }
+    md << '\n';
+  }
+  csv.commit();
+  md << "| **mean** | | | |";
+  for (const char* c : columns) {
+    char cell[48];
+    std::snprintf(cell, sizeof cell, " **%.2f** |", mean[c].first / mean[c].second);
+    md << cell;
+  }
+  md << '\n';
+  {
+    washout::io::AtomicFile f((fs::path(out_dir) / "judge.md").string());
+    f.stream() << md.str();
+    f.commit();
+  }
+  std::printf("%s", md.str().c_str());
+  std::printf("%zu flights x machines in %.0f s; wrote %s/judge.csv, judge.md\n", cases.size(),
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
+              out_dir.c_str());
+  if (!figures) return 0;
+  // The best of each algorithm by its mean normalised score, for the figures and the OMCT.
+  auto best_of = [&](std::size_t from, std::size_t to) {
+    std::size_t best = from;
+    for (std::size_t k = from; k < to; ++k)
+      if (mean[columns[k]].first < mean[columns[best]].first) best = k;
+    return best;
+  };
+  const std::size_t best_q = best_of(0, 3), best_c = best_of(3, 5);
+  const fs::path tmp = fs::temp_directory_path() / ("washout-judge-" + std::to_string(::getpid()));
+  fs::create_directories(tmp);
+  for (std::size_t i = 0; i < verdicts.size(); ++i) {
+    const washout::judge::Verdict& v = verdicts[i];
+    std::string stem = fs::path(v.flight).filename().string();
+    stem = stem.substr(0, stem.find('.')) + "-" + v.machine;
+    const fs::path data = tmp / (stem + ".csv");
+    std::ofstream o(data);
+    o << "t";
+    for (const char* who : {"aircraft", "optimum", columns[best_q], columns[best_c]})
+      for (const char* ch : washout::PerceivedError::kChannels) o << ',' << who << ':' << ch;
+    o << '\n';
+    const auto& rows = v.perceived;
+    for (std::size_t k = 0; k < rows[0].size(); ++k) {
+      o << static_cast<double>(k) * steps[i];
+      for (double x : rows[0][k].aircraft) o << ',' << x;
+      for (const auto* r : {&rows[0][k], &rows[1 + best_q][k], &rows[1 + best_c][k]})
+        for (double x : r->cab) o << ',' << x;
+      o << '\n';
+    }
+    o.close();
+    const std::string cmd = "/usr/bin/python3 '" + std::string(WASHOUT_TOOLS_DIR) +
+                            "/plot_perceived.py' '" + data.string() + "' '" +
+                            (fs::path(out_dir) / (stem + ".png")).string() + "' --title '" +
+                            v.flight + " on " + v.machine + "'";
+    if (std::system(cmd.c_str()) != 0) {
+      std::fprintf(stderr, "washout: the plots failed (needs /usr/bin/python3 with matplotlib)\n");
+      return 1;
+    }
+  }
+  fs::remove_all(tmp);
+  // OMCT of the best of each, on hexapod-generic, with the generic report row.
+  const washout::Machine hexapod = washout::hexapod_generic();
+  const auto generic = washout::judge::contestants("landing-case2-T2", 0.01, data_dir);
+  for (std::size_t k : {best_q, best_c}) {
+    const washout::judge::Contestant& c = generic[k];
+    const auto results = washout::replay::omct(
+        [&] { return washout::judge::session(c, 0.01, hexapod); }, 0.01, Parameters{}.g);
+    const fs::path dir = fs::path(out_dir) / ("omct-" + c.algorithm);
+    fs::create_directories(dir);
+    const std::string omct_csv = (dir / "omct.csv").string();
+    {
+      washout::io::AtomicFile f(omct_csv);
+      washout::replay::write_omct_csv(f.stream(), results);
+      f.commit();
+    }
+    const std::string cmd = "/usr/bin/python3 '" + std::string(WASHOUT_TOOLS_DIR) +
+                            "/plot_omct.py' '" + omct_csv + "' '" + dir.string() + "' --label '" +
+                            c.name + ", hexapod-generic'";
+    if (std::system(cmd.c_str()) != 0) return 1;
+    std::printf("OMCT of %s on hexapod-generic: %s\n", c.name.c_str(), dir.c_str());
   }
   return 0;
 }
@@ -1002,8 +1245,11 @@ int main(int argc, char** argv) {
   replay->add_option("--algorithm", algorithm, "quasi-optimum (default) or classical")
       ->check(CLI::IsMember({"quasi-optimum", "classical"}));
   classical.add_to(*replay);
-  std::string summary_json;
+  std::string summary_json, optimum_json;
   replay->add_option("--summary", summary_json, "also write the summary as JSON");
+  replay->add_option("--optimum", optimum_json,
+                     "the summary of washout optimum on this flight and machine: adds the "
+                     "normalised score");
   po.add_to(*replay);
 
   app.add_subcommand("presets", "list the 26 parameter rows of Tables 3.2-3.4");
@@ -1025,6 +1271,41 @@ int main(int argc, char** argv) {
   add_machine_option(*score, score_machine);
   score->get_option("--machine")->required();
   score->add_option("--summary", score_summary, "also write the score as JSON");
+  std::string score_optimum;
+  score->add_option("--optimum", score_optimum,
+                    "the summary of washout optimum on this flight and machine: adds the "
+                    "normalised score");
+  CLI::App* optimum = app.add_subcommand(
+      "optimum", "the offline optimum: the cab motion of least perceived error, flight known");
+  std::string optimum_input, optimum_output, optimum_format = "replay", optimum_machine,
+                                             optimum_summary;
+  std::optional<double> optimum_h;
+  washout::optimum::Options optimum_options;
+  optimum->add_option("INPUT", optimum_input, "the aircraft's flight (as replay reads it)")
+      ->required();
+  optimum->add_option("-o,--output", optimum_output, "output CSV (replay's columns)")->required();
+  add_format_option(*optimum, optimum_format);
+  optimum->add_option("--h", optimum_h, "step, s (as replay --h)")->check(CLI::PositiveNumber);
+  add_machine_option(*optimum, optimum_machine);
+  optimum->get_option("--machine")->required();
+  optimum->add_option("--summary", optimum_summary, "also write the summary as JSON");
+  optimum
+      ->add_option("--knot-spacing", optimum_options.knot_spacing,
+                   "s between the trajectory's spline knots (default 0.05)")
+      ->check(CLI::PositiveNumber);
+  optimum
+      ->add_option("--evaluations", optimum_options.max_evaluations,
+                   "objective evaluations per penalty round at most (default 3000)")
+      ->check(CLI::PositiveNumber);
+  CLI::App* judge = app.add_subcommand(
+      "judge", "every washout and the optimum on every task and JSBSim flight, both machines");
+  std::string judge_out = "judge", judge_data = "data";
+  unsigned judge_threads = 0;
+  bool judge_no_figures = false;
+  judge->add_option("--out", judge_out, "output folder (judge.csv, judge.md, figures)");
+  judge->add_option("--data", judge_data, "the data folder (tracking.csv …, jsbsim/*.replay.csv)");
+  judge->add_option("--threads", judge_threads, "worker threads (default: all cores)");
+  judge->add_flag("--no-figures", judge_no_figures, "skip the figures and the OMCT");
   CLI::App* tune = app.add_subcommand(
       "tune", "tune a washout against the referee on some flights, report on others");
   std::vector<std::string> tune_inputs, tune_hold_out;
@@ -1138,7 +1419,8 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   try {
     if (replay->parsed()) {
-      return cmd_replay(input, output, po, plot, fit_limit, summary_json, algorithm, classical);
+      return cmd_replay(input, output, po, plot, fit_limit, summary_json, optimum_json, algorithm,
+                        classical);
     }
     if (report->parsed())
       return cmd_report(out_dir, data_dir, limit, !no_figures, only, report_machine);
@@ -1150,7 +1432,11 @@ int main(int argc, char** argv) {
       return cmd_omct(omct_po, omct_algorithm, omct_classical, omct_out, !omct_no_figures);
     if (score->parsed())
       return cmd_score(score_input, score_commands, score_format, score_h, score_machine,
-                       score_summary);
+                       score_summary, score_optimum);
+    if (judge->parsed()) return cmd_judge(judge_out, judge_data, judge_threads, !judge_no_figures);
+    if (optimum->parsed())
+      return cmd_optimum(optimum_input, optimum_output, optimum_format, optimum_h, optimum_machine,
+                         optimum_summary, optimum_options);
     if (convert->parsed()) return cmd_convert(convert_in, convert_out, convert_format);
     if (sweep->parsed()) return cmd_sweep(sweep_inputs, sweep_out, sweep_po, vary, threads);
     if (live->parsed()) {

@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -119,10 +120,10 @@ std::optional<washout::Machine> machine_from(const std::optional<std::string>& m
   }
 }
 
-py::dict replay(const py::array_t<double, py::array::c_style | py::array::forcecast>& samples,
-                const std::optional<std::string>& preset, std::optional<double> h,
-                const std::optional<std::string>& machine, const std::string& algorithm,
-                const py::kwargs& options) {
+py::object replay(const py::array_t<double, py::array::c_style | py::array::forcecast>& samples,
+                  const std::optional<std::string>& preset, std::optional<double> h,
+                  const std::optional<std::string>& machine, const std::string& algorithm,
+                  bool with_summary, const py::kwargs& options) {
   if (samples.ndim() != 2 || samples.shape(1) != 10) {
     throw py::value_error("samples: an N x 10 array (t, phi, theta, psi, ax, ay, az, p, q, r)");
   }
@@ -162,18 +163,23 @@ py::dict replay(const py::array_t<double, py::array::c_style | py::array::forcec
     return true;
   };
   ArraySink sink(n);
+  washout::replay::Summary summary;
   try {
     if (algorithm == "classical") {
-      (void)washout::replay::replay_classical(next, c.classical(p), p, &sink, "samples", m);
+      summary = washout::replay::replay_classical(next, c.classical(p), p, &sink, "samples", m);
     } else if (algorithm == "quasi-optimum") {
-      (void)washout::replay::replay(next, p, &sink, "samples", m);
+      summary = washout::replay::replay(next, p, &sink, "samples", m);
     } else {
       throw py::value_error("algorithm: '" + algorithm + "' is not quasi-optimum or classical");
     }
   } catch (const washout::replay::ReplayError& e) {
     throw py::value_error(e.what());
   }
-  return sink.result();
+  if (!with_summary) return sink.result();
+  // The summary exactly as `replay --summary` writes it (the referee's perceived_error in it).
+  std::ostringstream os;
+  washout::replay::write_summary_json(os, summary);
+  return py::make_tuple(sink.result(), py::module_::import("json").attr("loads")(os.str()));
 }
 
 // The pipeline for a host loop in Python: one frame in, the machine's command out.
@@ -252,9 +258,11 @@ PYBIND11_MODULE(washout, m) {
       "The built-in machine names (a machine file's path works too).");
   m.def("replay", &replay, py::arg("samples"), py::kw_only(), py::arg("preset") = py::none(),
         py::arg("h") = py::none(), py::arg("machine") = py::none(),
-        py::arg("algorithm") = "quasi-optimum",
+        py::arg("algorithm") = "quasi-optimum", py::arg("summary") = false,
         "Replays an N x 10 array (t, phi, theta, psi, ax, ay, az, p, q, r) as `washout replay` "
-        "does with the same options; returns {column name: array}.");
+        "does with the same options; returns {column name: array}, or with summary=True "
+        "({column name: array}, the summary of `replay --summary` as a dict, the referee's "
+        "perceived_error in it).");
   py::class_<PyPipeline>(m, "Pipeline")
       .def(py::init<const std::string&, const std::string&, double, const std::string&>(),
            py::arg("preset"), py::arg("machine"), py::arg("h"), py::arg("heading") = "washout")

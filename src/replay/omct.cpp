@@ -103,8 +103,7 @@ std::vector<OmctResult> omct(const std::function<Session()>& make_session, doubl
         session.frame(f);
         if (k < settle) continue;
         const Command& c = session.command();
-        const SensedMotion<double> a =
-            sense(C_body_inertial(f.sample.attitude), f.sample.accel, f.sample.omega, g);
+        const SensedMotion<double> a = aircraft_motion(f.sample, g);
         const std::complex<double> e = std::exp(std::complex<double>(0, -w * t));
         Y += cue(test.output, c.cab_sensed, attitude) * e;
         R += reference(test.output, a, g) * e;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <fstream>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <ostream>
@@ -416,8 +417,7 @@ class Run final : public Session::Impl {
     s.S_incomplete += pi.complete ? 0 : 1;
     // The referee: the aircraft's own body motion (not the law's heading-referenced
     // frame), the cab's as sent.
-    const SensedMotion<double> aircraft =
-        sense(C_body_inertial(f.sample.attitude), f.sample.accel, f.sample.omega, p_.g);
+    const SensedMotion<double> aircraft = aircraft_motion(f.sample, p_.g);
     referee_.add(aircraft, cab);
     referee_fixed_.add(aircraft, neutral_cab(p_.g));
     if (!sink_) return;
@@ -492,6 +492,14 @@ Session::Session(const ClassicalParameters& c, Parameters index,
   index.h = c.h;
   impl_ = std::make_unique<Run<ClassicalStepper>>(ClassicalStepper(c), index, sink,
                                                   std::move(source), machine);
+}
+
+Session::Session(PlaybackLaw law, Parameters index, const std::optional<Machine>& machine,
+                 RowSink* sink, std::string source) {
+  index.h = law.parameters().h;
+  index.g = law.parameters().g;
+  impl_ =
+      std::make_unique<Run<PlaybackLaw>>(std::move(law), index, sink, std::move(source), machine);
 }
 
 Session::~Session() = default;
@@ -575,7 +583,42 @@ nlohmann::json perceived_json(const PerceivedError& e, const PerceivedError& fix
           {"fixed", fixed.total},
           {"channels", channels}};
 }
+// normalised_score and, when known, the optimum's E (perceived_error.optimum).
+void put_normalised(nlohmann::json& j, const PerceivedError& e, const PerceivedError& fixed,
+                    std::optional<double> optimum) {
+  const std::optional<double> n = normalised_score(e.total, fixed.total, optimum);
+  j["normalised_score"] = n ? nlohmann::json(*n) : nlohmann::json(nullptr);
+  j["perceived_error"]["optimum"] = optimum ? nlohmann::json(*optimum) : nlohmann::json(nullptr);
+}
 }  // namespace
+
+std::optional<double> normalised_score(double E, double E_fixed, std::optional<double> E_opt) {
+  if (!E_opt || !(E_fixed > *E_opt)) return std::nullopt;
+  return (E - *E_opt) / (E_fixed - *E_opt);
+}
+
+double read_optimum_total(const std::string& summary_json, const std::string& machine,
+                          std::size_t rows) {
+  std::ifstream in(summary_json);
+  if (!in) throw ReplayError(summary_json + ": cannot be read");
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(in);
+    if (!j.contains("optimum"))
+      throw ReplayError(summary_json + ": not a summary of washout optimum (no \"optimum\")");
+    const std::string m = j.at("machine").get<std::string>();
+    const auto n = j.at("rows").get<std::size_t>();
+    if (m != machine)
+      throw ReplayError(summary_json + ": the optimum is for machine " + m + ", not " + machine);
+    if (n != rows) {
+      throw ReplayError(summary_json + ": the optimum has " + std::to_string(n) +
+                        " rows, this run " + std::to_string(rows) + " (another flight or step)");
+    }
+    return j.at("perceived_error").at("total").get<double>();
+  } catch (const nlohmann::json::exception& e) {
+    throw ReplayError(summary_json + ": " + e.what());
+  }
+}
 
 void write_summary_json(std::ostream& os, const Summary& s) {
   using nlohmann::json;
@@ -597,6 +640,7 @@ void write_summary_json(std::ostream& os, const Summary& s) {
   j["limited_rows"] = s.limited_rows;
   j["limited_fraction"] = s.limited_fraction();
   j["perceived_error"] = perceived_json(s.perceived, s.perceived_fixed);
+  put_normalised(j, s.perceived, s.perceived_fixed, s.optimum_total);
   if (!s.machine.empty() && s.machine_kind == MachineKind::kHexapod) {
     j["leg_min"] = s.hexapod.leg_min;
     j["leg_max"] = s.hexapod.leg_max;
@@ -652,8 +696,7 @@ Score score(const std::vector<Frame>& frames, double h, double g, const std::str
     for (int i = 0; i < 6; ++i) q[i] = csv.number(col[static_cast<std::size_t>(i)]);
     const Pose pose = Pose::from_vector(q);  // for t_k + h
     out.outside_limits += inside(machine, pose) ? 0 : 1;
-    const SensedMotion<double> aircraft =
-        sense(C_body_inertial(f.sample.attitude), f.sample.accel, f.sample.omega, g);
+    const SensedMotion<double> aircraft = aircraft_motion(f.sample, g);
     referee.add(aircraft, cab.next(pose));
     fixed.add(aircraft, neutral_cab(g));
     ++out.rows;
@@ -674,7 +717,7 @@ void write_score_json(std::ostream& os, const Score& s) {
   j["rows"] = s.rows;
   j["outside_limits"] = s.outside_limits;
   j["machine"] = s.machine;
-  j["normalised_score"] = nullptr;  // (E − E_opt)/(E_fixed − E_opt): needs washout optimum
+  put_normalised(j, s.perceived, s.perceived_fixed, s.optimum_total);
   os << j.dump(2) << '\n';
 }
 

@@ -176,6 +176,9 @@ struct Summary {
   /// The referee (referee.hpp): the perceived error of the motion sent, and of the cab
   /// held at neutral on the same flight (E_fixed).
   PerceivedError perceived, perceived_fixed;
+  /// E_opt, the offline optimum's E on the same flight and machine, when known
+  /// (`washout optimum`): then the summary carries the normalised score.
+  std::optional<double> optimum_total;
   [[nodiscard]] double peak_excursion() const { return peak.maxCoeff(); }
   [[nodiscard]] double limited_fraction() const {
     return rows > 0 ? static_cast<double>(limited_rows) / static_cast<double>(rows) : 0.0;
@@ -185,7 +188,7 @@ struct Summary {
 /// The summary as JSON: the measures above, `limited_fraction`, the machine's name and,
 /// for a hexapod, its `leg_min`, `leg_max` (the stroke), `leg_velocity_max`,
 /// `leg_accel_max` and the extremes commanded; the referee's `perceived_error` (object
-/// with `total`, `fixed`, `channels`).
+/// with `total`, `fixed`, `channels`); `normalised_score` (null without E_opt).
 void write_summary_json(std::ostream& os, const Summary& s);
 
 /// The referee's verdict on a command file (`washout score`).
@@ -195,7 +198,19 @@ struct Score {
   std::size_t rows = 0;
   std::size_t outside_limits = 0;  ///< rows whose pose the machine cannot take
   std::string machine;
+  std::optional<double> optimum_total;  ///< E_opt, when known (as Summary's)
 };
+
+/// The normalised score (E − E_opt)/(E_fixed − E_opt): 0 for the offline optimum, 1 for
+/// the cab held at neutral, above 1 for a washout worse than no motion.  nullopt without
+/// E_opt, or if E_fixed ≤ E_opt (a flight with nothing to cue).
+[[nodiscard]] std::optional<double> normalised_score(double E, double E_fixed,
+                                                     std::optional<double> E_opt);
+
+/// E_opt from the summary `washout optimum --summary` wrote, checked to be of `machine`
+/// and of `rows` rows (the same flight at the same step).  Throws ReplayError.
+[[nodiscard]] double read_optimum_total(const std::string& summary_json, const std::string& machine,
+                                        std::size_t rows);
 
 /// Scores the commands of `commands_csv` (columns t, x_c … psi_c, the head poses, as
 /// replay writes them: row k's pose is for t_k + h) against the aircraft's `frames` at
@@ -207,7 +222,7 @@ struct Score {
 
 /// The score as JSON: `perceived_error` {model, unit, total, fixed, channels {p, q, r, f_x,
 /// f_y, f_z: {rms, peak, rms_raw}}}, `rows`, `outside_limits`, `machine`, and
-/// `normalised_score`: null until the offline optimum (E_opt) exists.
+/// `normalised_score` (null without E_opt).
 void write_score_json(std::ostream& os, const Score& s);
 
 /// A refused step, with where it happened.
@@ -256,6 +271,9 @@ class Session {
   /// The classical washout; `index` supplies the weights and d of the index S.
   Session(const ClassicalParameters& c, Parameters index, const std::optional<Machine>& machine,
           RowSink* sink, std::string source = "input");
+  /// A schedule of poses played (PlaybackLaw: the offline optimum); `index` as above.
+  Session(PlaybackLaw law, Parameters index, const std::optional<Machine>& machine, RowSink* sink,
+          std::string source = "input");
   ~Session();
   Session(Session&&) noexcept;
   Session& operator=(Session&&) noexcept;

@@ -4,6 +4,7 @@ defaults, the CLI's messages as exceptions, and no copy of the output's columns.
 Run by ctest (Python.Pytest) with PYTHONPATH at the build's python/, WASHOUT_CLI the
 washout executable and WASHOUT_DATA the data/ folder.
 """
+import json
 import os
 import subprocess
 import tempfile
@@ -63,6 +64,20 @@ def test_lists():
 def test_replay_gives_the_cli_numbers(flight, options, kwargs):
     path = os.path.join(DATA, flight)
     same(washout.replay(samples(path), **kwargs), cli(path, *options))
+
+
+def test_summary_is_the_clis(tmp_path):
+    path = os.path.join(DATA, "jsbsim/steep-turn.replay.csv")
+    out, summary = tmp_path / "out.csv", tmp_path / "summary.json"
+    subprocess.run([CLI, "replay", path, "-o", str(out), "--preset", "landing-case2-stable",
+                    "--machine", "hexapod-generic", "--summary", str(summary)], check=True,
+                   stdout=subprocess.DEVNULL)
+    cols, s = washout.replay(samples(path), preset="landing-case2-stable",
+                             machine="hexapod-generic", summary=True)
+    same(cols, np.genfromtxt(out, delimiter=",", names=True))
+    with open(summary) as f:
+        assert s == json.load(f)
+    assert s["perceived_error"]["total"] > s["perceived_error"]["fixed"] > 0
 
 
 def test_errors_carry_the_cli_messages():

@@ -1,0 +1,132 @@
+#include "judge.hpp"
+
+#include <algorithm>
+#include <filesystem>
+
+#include <washout/playback.hpp>
+#include <washout/presets.hpp>
+#include <washout/referee.hpp>
+#include <washout/vestibular.hpp>
+
+#include "preset_file.hpp"
+
+namespace washout::judge {
+
+std::vector<std::string> flights(const std::string& data_dir) {
+  std::vector<std::string> out = {"tracking.csv", "landing.csv", "pullup.csv"};
+  std::vector<std::string> jsbsim;
+  for (const auto& e : std::filesystem::directory_iterator(data_dir + "/jsbsim")) {
+    const std::string name = e.path().filename().string();
+    const std::string tail = ".replay.csv";
+    if (name.size() > tail.size() && name.compare(name.size() - tail.size(), tail.size(), tail) == 0)
+      jsbsim.push_back("jsbsim/" + name);
+  }
+  std::sort(jsbsim.begin(), jsbsim.end());
+  out.insert(out.end(), jsbsim.begin(), jsbsim.end());
+  out.emplace_back("flightgear/c172p-turn.udp.txt");
+  return out;
+}
+
+tune::Flight load_flight(const std::string& data_dir, const std::string& name) {
+  tune::Flight f{name, {}, 0};
+  const bool flightgear = name.rfind("flightgear/", 0) == 0;
+  f.frames = replay::load_frames(data_dir + "/" + name,
+                                 flightgear ? std::optional<double>(1.0 / 120) : std::nullopt, &f.h,
+                                 flightgear ? replay::InputFormat::kFlightgear
+                                            : replay::InputFormat::kReplay);
+  return f;
+}
+
+std::string report_preset_for(const std::string& flight_file) {
+  const std::string base = flight_file.substr(flight_file.find_last_of('/') + 1);
+  if (base == "tracking.csv") return "tracking-case4-T2";
+  if (base == "landing.csv") return "landing-case4-T2";
+  if (base == "pullup.csv") return "pullup-case2-T10";
+  return "landing-case2-T2";
+}
+
+std::vector<Contestant> contestants(const std::string& report_preset, double h,
+                                    const std::string& data_dir) {
+  const std::optional<Preset> report = find_preset(report_preset);
+  if (!report) throw std::invalid_argument("washout judge: no preset " + report_preset);
+  const std::string stable = report_preset.substr(0, report_preset.rfind('-')) + "-stable";
+  const Parameters index = report->parameters(h);
+  std::vector<Contestant> out;
+  out.push_back({report_preset, "quasi-optimum", index, {}});
+  out.push_back({stable, "quasi-optimum", find_preset(stable)->parameters(h), {}});
+  const replay::PresetFile tq =
+      replay::read_preset_file(data_dir + "/presets/tuned-quasi-optimum-hexapod-generic.json");
+  Parameters tuned = find_preset(tq.preset)->parameters(h);
+  for (const auto& [name, value] : tq.parameters) replay::set_parameter(tuned, name, value);
+  out.push_back({"tuned quasi-optimum", "quasi-optimum", tuned, {}});
+  ClassicalParameters c;
+  c.h = h;
+  out.push_back({"classical", "classical", index, c});
+  const replay::PresetFile tc =
+      replay::read_preset_file(data_dir + "/presets/tuned-classical-hexapod-generic.json");
+  for (const auto& [name, value] : tc.parameters) replay::set_classical(c, name, value);
+  out.push_back({"tuned classical", "classical", index, c});
+  return out;
+}
+
+replay::Session session(const Contestant& c, double h, const Machine& machine) {
+  Parameters p = c.parameters;
+  p.h = h;
+  if (c.algorithm == "classical") {
+    ClassicalParameters k = c.classical;
+    k.h = h;
+    return replay::Session(k, p, machine, nullptr);
+  }
+  return replay::Session(p, machine, nullptr);
+}
+
+replay::Summary play(replay::Session& s, const std::vector<replay::Frame>& frames,
+                     std::vector<PerceivedRow>* perceived) {
+  const VestibularModel model = VestibularModel::telban_cardullo_2005();
+  const double g = Parameters{}.g;
+  Vestibular aircraft(model, s.h(), g), cab(model, s.h(), g);
+  for (const replay::Frame& f : frames) {
+    s.frame(f);
+    if (perceived == nullptr) continue;
+    const SensedMotion<double> a = aircraft_motion(f.sample, g);
+    const Perceived ya = aircraft.step(a.omega, a.alpha);
+    const Perceived yc = cab.step(s.command().cab_sensed.omega, s.command().cab_sensed.alpha);
+    PerceivedRow row;
+    for (int i = 0; i < 3; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      row.aircraft[k] = ya.omega[i];
+      row.aircraft[k + 3] = ya.force[i];
+      row.cab[k] = yc.omega[i];
+      row.cab[k + 3] = yc.force[i];
+    }
+    perceived->push_back(row);
+  }
+  return s.summary();
+}
+
+Verdict judge(const tune::Flight& flight, const Machine& machine, const std::string& data_dir,
+              const optimum::Options& options, bool perceived) {
+  Verdict v;
+  v.flight = flight.name;
+  v.machine = machine.name;
+  const double g = Parameters{}.g;
+  v.optimum = optimum::solve(flight.frames, flight.h, g, machine, options);
+  replay::Session opt(PlaybackLaw(v.optimum.law, flight.h, g), Parameters{}, machine, nullptr);
+  auto series = [&]() -> std::vector<PerceivedRow>* {
+    if (!perceived) return nullptr;
+    v.perceived.emplace_back();
+    return &v.perceived.back();
+  };
+  const replay::Summary so = play(opt, flight.frames, series());
+  v.E_opt = so.perceived.total;
+  v.optimum_limited_rows = so.limited_rows;
+  v.E_fixed = so.perceived_fixed.total;
+  for (const Contestant& c : contestants(report_preset_for(flight.name), flight.h, data_dir)) {
+    replay::Session s = session(c, flight.h, machine);
+    const double E = play(s, flight.frames, series()).perceived.total;
+    v.scores.push_back({c.name, E, replay::normalised_score(E, v.E_fixed, v.E_opt)});
+  }
+  return v;
+}
+
+}  // namespace washout::judge

@@ -1,0 +1,78 @@
+#pragma once
+/// @file judge.hpp
+/// Which washout is better (`washout judge`, docs/comparison.md): every washout the
+/// project ships and the offline optimum, on one flight and one machine, scored by the
+/// referee, with the normalised score (E − E_opt)/(E_fixed − E_opt).
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "optimum.hpp"
+#include "tune.hpp"
+
+namespace washout::judge {
+
+/// The flights judged, as paths under the data folder: the report's three tasks, every
+/// JSBSim flight (jsbsim/*.replay.csv) and the FlightGear recording
+/// (flightgear/c172p-turn.udp.txt).
+[[nodiscard]] std::vector<std::string> flights(const std::string& data_dir);
+/// One of them, loaded: a FlightGear recording in its own format on the live bridge's
+/// 120-Hz grid (its frames come 0.05 to 1 s apart, each held), the others at their step.
+[[nodiscard]] tune::Flight load_flight(const std::string& data_dir, const std::string& name);
+
+/// The washouts judged: the quasi-optimum with the report's row for the flight
+/// (`report_preset`), that row stabilised (its "-stable" row) and the tuned preset file;
+/// the classical with its defaults and the tuned preset file (the files of data/presets).
+struct Contestant {
+  std::string name;
+  std::string algorithm;  ///< "quasi-optimum" or "classical"
+  Parameters parameters;  ///< the quasi-optimum's, or the index's for the classical
+  ClassicalParameters classical;
+};
+[[nodiscard]] std::vector<Contestant> contestants(const std::string& report_preset, double h,
+                                                  const std::string& data_dir);
+
+/// The report's row judged on a flight: the task's own row (tracking-case4-T2,
+/// landing-case4-T2, pullup-case2-T10) for the report's tasks, landing-case2-T2 (the
+/// preset the tuned files start from) for any other flight.
+[[nodiscard]] std::string report_preset_for(const std::string& flight_file);
+
+/// The perceived motion at one frame: the aircraft's and the cab's (p̂, q̂, r̂, f̂_x, f̂_y, f̂_z).
+struct PerceivedRow {
+  std::array<double, 6> aircraft{}, cab{};
+};
+
+/// One session played over a flight: its summary and, if asked, what the pilot
+/// perceives at every frame (the vestibular model of the referee on the aircraft and on
+/// the motion sent).
+[[nodiscard]] replay::Summary play(replay::Session& session,
+                                   const std::vector<replay::Frame>& frames,
+                                   std::vector<PerceivedRow>* perceived = nullptr);
+
+/// A contestant's session on a machine.
+[[nodiscard]] replay::Session session(const Contestant& c, double h, const Machine& machine);
+
+struct Score {
+  std::string name;
+  double E = 0;
+  std::optional<double> normalised;
+};
+
+/// Every contestant and the optimum on one flight and machine.
+struct Verdict {
+  std::string flight;
+  std::string machine;
+  double E_fixed = 0, E_opt = 0;  ///< E_opt of the optimum as played through the pipeline
+  optimum::Result optimum;
+  std::size_t optimum_limited_rows = 0;  ///< rows of it the limit stage changed
+  std::vector<Score> scores;             ///< the contestants', in `contestants` order
+  /// With `perceived`: per frame, the optimum's (front) then each contestant's.
+  std::vector<std::vector<PerceivedRow>> perceived;
+};
+[[nodiscard]] Verdict judge(const tune::Flight& flight, const Machine& machine,
+                            const std::string& data_dir,
+                            const optimum::Options& options = optimum::Options{},
+                            bool perceived = false);
+
+}  // namespace washout::judge

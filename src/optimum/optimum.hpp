@@ -1,0 +1,95 @@
+#pragma once
+/// @file optimum.hpp
+/// The offline optimum (`washout optimum`): the cab motion that minimises the referee's
+/// total E (referee.hpp) over a whole flight known in advance, within the machine's
+/// limits, from neutral.  Not causal and not a washout: the yardstick a washout's E is
+/// measured against, as the normalised score (E − E_opt)/(E_fixed − E_opt).
+///
+/// The problem (docs/perception.md, "The offline optimum"):
+/// - Unknowns: per degree of freedom of the pose at the pilot's head, a uniform cubic
+///   B-spline with knots every Δ (`Options::knot_spacing`), sampled at each row's time
+///   t_k + h.  The pose sent is that pose times the pipeline's engage fade σ(t)
+///   (pipeline.hpp), because the trajectory is played through the pipeline like any law
+///   (PlaybackLaw): the optimiser sees exactly what the machine is sent.
+/// - Objective: E² of the referee on the poses sent (the same cab motion, vestibular
+///   model and dead zone as `washout score`), plus ρ Σ v², v the excursion of an actuator
+///   beyond (1 − margin) of a limit, in units of that limit: travel, first difference / h
+///   and second difference / h² of each gantry axis at the reference point, or of each
+///   hexapod leg, and the hexapod's gimbal angles.
+/// - Gradient: exact.  Backward in time through the vestibular filters
+///   (Vestibular::adjoint); C(λ) and F(λ) and their derivatives by forward-mode automatic
+///   differentiation (Eigen's AutoDiffScalar) for the cab motion and the actuators.
+/// - Solver: NLopt's L-BFGS (LD_LBFGS, a well-kept library already used by `tune`),
+///   started at neutral (never from a washout's trajectory), ρ raised tenfold per round
+///   until no actuator passes its true limit.  The limit stage of the pipeline the
+///   trajectory is then played through is what guarantees the machine can follow it.
+/// The problem is not convex (gravity acts through the attitude): the result is the best
+/// found, not a certified bound.
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+#include <washout/machine.hpp>
+
+#include "replay.hpp"
+
+namespace washout::optimum {
+
+struct Options {
+  double knot_spacing = 0.05;  ///< Δ, s (at least the step h)
+  double margin = 0.02;        ///< fraction of every limit the penalty keeps free
+  double ftol_rel = 1e-8;      ///< L-BFGS stops when a step changes the objective less
+  int max_evaluations = 3000;  ///< per penalty round
+  int rounds = 5;              ///< penalty rounds at most, ρ = 1, 10, 100, …
+  /// Called after every evaluation of the objective (round, evaluation count, E).
+  std::function<void(int, int, double)> progress;
+};
+
+struct Result {
+  std::vector<Pose> law;  ///< per row, the head pose played (before the engage fade)
+  double total = 0;       ///< E of the poses sent, as the optimiser computed it
+  double fixed = 0;       ///< E_fixed on the same flight
+  /// The largest excursion of any actuator beyond a true limit, in units of that limit
+  /// (≤ 0: inside everywhere, before the limit stage).
+  double violation = 0;
+  double tolerance = 0;      ///< ftol_rel · E: the change in E at which L-BFGS stopped
+  double gradient_norm = 0;  ///< max |∂J/∂z| at the end (first-order optimality, z's units)
+  int evaluations = 0;
+  int rounds = 0;
+  std::size_t variables = 0;
+  double seconds = 0;
+  std::string stop;  ///< NLopt's reason for the last round's stop
+};
+
+/// Solves the problem above for the flight `frames` at step h, gravity g, on `machine`.
+/// Throws std::invalid_argument on bad options or a flight of fewer than 2 frames.
+[[nodiscard]] Result solve(const std::vector<replay::Frame>& frames, double h, double g,
+                           const Machine& machine, const Options& options = {});
+
+/// The objective and its gradient, for tests: E² + penalty at the variables `z` (scaled
+/// control points, as `solve` sees them) with penalty weight ρ.
+class Problem {
+ public:
+  Problem(const std::vector<replay::Frame>& frames, double h, double g, const Machine& machine,
+          double knot_spacing, double margin);
+  ~Problem();
+  Problem(const Problem&) = delete;
+  Problem& operator=(const Problem&) = delete;
+  [[nodiscard]] std::size_t variables() const;
+  /// J(z) = E² + ρ·penalty; the gradient into `grad` if not null.
+  double evaluate(const double* z, double* grad, double rho);
+  /// Of the last evaluation: E, and the largest excursion beyond a true limit.
+  [[nodiscard]] double total() const;
+  [[nodiscard]] double violation() const;
+  /// The head poses played for z (per row, before the fade).
+  [[nodiscard]] std::vector<Pose> law(const double* z) const;
+  /// E_fixed: the cab held at neutral.
+  [[nodiscard]] double fixed() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace washout::optimum

@@ -1,0 +1,144 @@
+// The offline optimum (src/optimum): its gradient against finite differences, its
+// trajectory played through the pipeline (inside the machine's limits from the poses
+// alone, scored as the optimiser scored it), and no washout beating it on the tasks and
+// the JSBSim flights.
+
+#include "optimum.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <thread>
+
+#include "judge.hpp"
+#include "machine_checks.hpp"
+
+namespace washout::optimum {
+namespace {
+
+std::vector<replay::Frame> flight(const std::string& name, double* h) {
+  return replay::load_frames(std::string(WASHOUT_DATA_DIR) + "/" + name, std::nullopt, h);
+}
+
+class OptimumOn : public ::testing::TestWithParam<Machine> {};
+
+// J(z) = E² + ρ·penalty against central differences, at a point that violates every
+// kind of limit (and, on the hexapod, comes near the singular poses).
+TEST_P(OptimumOn, GradientIsTheFiniteDifference) {
+  double h = 0;
+  std::vector<replay::Frame> frames = flight("pullup.csv", &h);
+  frames.resize(200);
+  Problem p(frames, h, 32.174, GetParam(), 0.1, 0.02);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-0.6, 0.6);
+  std::vector<double> z(p.variables());
+  for (double& x : z) x = u(rng);
+  std::vector<double> grad(z.size());
+  const double J = p.evaluate(z.data(), grad.data(), 10.0);
+  ASSERT_GT(p.violation(), 0.1);  // the penalty acts
+  const double scale = *std::max_element(
+      grad.begin(), grad.end(), [](double a, double b) { return std::abs(a) < std::abs(b); });
+  std::uniform_int_distribution<std::size_t> pick(0, z.size() - 1);
+  for (int trial = 0; trial < 40; ++trial) {
+    const std::size_t i = pick(rng);
+    const double step = 1e-6;
+    std::vector<double> up = z, down = z;
+    up[i] += step;
+    down[i] -= step;
+    const double fd =
+        (p.evaluate(up.data(), nullptr, 10.0) - p.evaluate(down.data(), nullptr, 10.0)) /
+        (2 * step);
+    EXPECT_NEAR(grad[i], fd, 1e-5 * std::abs(scale) + 1e-6 * std::abs(J)) << "variable " << i;
+  }
+}
+
+// The trajectory solve returns, played through the pipeline with the machine: the limit
+// stage never acts, every actuator is inside its travel, velocity and acceleration by
+// the poses alone, the replay's referee gives the optimiser's E, and it beats no motion.
+TEST_P(OptimumOn, TrajectoryIsInsideAndScoredAsTheReplay) {
+  const Machine& m = GetParam();
+  double h = 0;
+  const std::vector<replay::Frame> frames = flight("tracking.csv", &h);
+  Options o;
+  o.max_evaluations = 1500;
+  const Result r = solve(frames, h, 32.174, m, o);
+  EXPECT_LE(r.violation, 0.0);
+  replay::Session session(PlaybackLaw(r.law, h, 32.174), Parameters{}, m, nullptr);
+  std::vector<Vector6d> actuators;
+  for (const replay::Frame& f : frames) {
+    session.frame(f);
+    actuators.push_back(test::actuators_of(m, session.command().reference));
+  }
+  const replay::Summary s = session.summary();
+  EXPECT_EQ(s.limited_rows, 0u);
+  EXPECT_NEAR(s.perceived.total, r.total, 1e-9 * r.total);
+  EXPECT_NEAR(s.perceived_fixed.total, r.fixed, 1e-12 * r.fixed);
+  EXPECT_LT(r.total, 0.7 * r.fixed);
+  const test::MachineLimits l = test::limits_of(m);
+  actuators.insert(actuators.begin(), test::actuators_of(m, Pose{}));  // from neutral
+  test::expect_within(actuators, l.lo, l.hi, l.v_max, l.a_max, h);
+}
+
+INSTANTIATE_TEST_SUITE_P(Machines, OptimumOn, ::testing::Values(report_gantry(), hexapod_generic()),
+                         test::machine_test_name);
+
+TEST(Optimum, RefusesWhatItCannotSolve) {
+  double h = 0;
+  std::vector<replay::Frame> frames = flight("tracking.csv", &h);
+  EXPECT_THROW(Problem(frames, h, 32.174, report_gantry(), h / 2, 0.02), std::invalid_argument);
+  EXPECT_THROW(Problem(frames, h, 32.174, report_gantry(), 0.1, 0.6), std::invalid_argument);
+  frames.resize(1);
+  EXPECT_THROW(Problem(frames, h, 32.174, report_gantry(), 0.1, 0.02), std::invalid_argument);
+}
+
+// No washout, as the project ships them (judge::contestants: the quasi-optimum with the
+// report's row for the flight, its stabilised row and the tuned preset; the classical
+// with its defaults and tuned), scores better than the optimum on any flight of data/
+// (the tasks, the JSBSim flights, the FlightGear flight), on either machine; the optimum
+// stays inside every limit, untouched by the limit stage.  E_opt is found from neutral,
+// not from any of them.
+TEST(Optimum, NoWashoutBeatsItOnTheTasksAndTheRealFlights) {
+  const std::vector<std::string> files = judge::flights(WASHOUT_DATA_DIR);
+  ASSERT_EQ(files.size(), 9u);  // three tasks, five JSBSim flights, one FlightGear flight
+  struct Case {
+    std::string file;
+    Machine m;
+  };
+  std::vector<Case> cases;
+  for (const std::string& file : files)
+    for (const Machine& m : {report_gantry(), hexapod_generic()}) cases.push_back({file, m});
+  std::vector<judge::Verdict> verdicts(cases.size());
+  auto run = [&](std::size_t i) {
+    const tune::Flight f = judge::load_flight(WASHOUT_DATA_DIR, cases[i].file);
+    verdicts[i] = judge::judge(f, cases[i].m, WASHOUT_DATA_DIR);
+    std::string line = f.name + " on " + cases[i].m.name + ": optimum " +
+                       std::to_string(verdicts[i].E_opt) + " (" +
+                       std::to_string(verdicts[i].optimum_limited_rows) + " rows limited), fixed " +
+                       std::to_string(verdicts[i].E_fixed);
+    for (const judge::Score& s : verdicts[i].scores)
+      line += ", " + s.name + " " + std::to_string(s.E);
+    std::printf("%s\n", line.c_str());
+  };
+  std::vector<std::thread> workers;
+  const std::size_t threads = std::max(1u, std::thread::hardware_concurrency());
+  for (std::size_t w = 0; w < threads; ++w) {
+    workers.emplace_back([&, w] {
+      for (std::size_t i = w; i < cases.size(); i += threads) run(i);
+    });
+  }
+  for (std::thread& t : workers) t.join();
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const judge::Verdict& v = verdicts[i];
+    EXPECT_LE(v.optimum.violation, 0.0) << v.flight << " on " << v.machine;
+    EXPECT_EQ(v.optimum_limited_rows, 0u) << v.flight << " on " << v.machine;
+    EXPECT_LT(v.E_opt, v.E_fixed) << v.flight << " on " << v.machine;
+    for (const judge::Score& s : v.scores)
+      EXPECT_GE(s.E, v.E_opt) << s.name << " beats the optimum on " << v.flight << ", "
+                              << v.machine;
+  }
+}
+
+}  // namespace
+}  // namespace washout::optimum
