@@ -718,15 +718,7 @@ int cmd_optimum(const std::string& input, const std::string& output, const std::
 // motion figures, and the OMCT of the best quasi-optimum and the best classical.
 int cmd_judge(const std::string& out_dir, std::string data_dir, unsigned threads, bool figures) {
   if (!fs::exists(fs::path(data_dir) / "tracking.csv")) data_dir = WASHOUT_DATA_DIR;
-  std::vector<std::string> files = {"tracking.csv", "landing.csv", "pullup.csv"};
-  std::vector<std::string> jsbsim;
-  for (const auto& e : fs::directory_iterator(fs::path(data_dir) / "jsbsim")) {
-    const std::string name = e.path().filename().string();
-    if (name.size() > 11 && name.substr(name.size() - 11) == ".replay.csv")
-      jsbsim.push_back("jsbsim/" + name);
-  }
-  std::sort(jsbsim.begin(), jsbsim.end());
-  files.insert(files.end(), jsbsim.begin(), jsbsim.end());
+  const std::vector<std::string> files = washout::judge::flights(data_dir);
   struct Case {
     std::string file;
     washout::Machine machine;
@@ -740,9 +732,7 @@ int cmd_judge(const std::string& out_dir, std::string data_dir, unsigned threads
   const auto start = std::chrono::steady_clock::now();
   auto work = [&] {
     for (std::size_t i; (i = next++) < cases.size();) {
-      washout::tune::Flight f{cases[i].file, {}, 0};
-      f.frames =
-          washout::replay::load_frames((fs::path(data_dir) / f.name).string(), std::nullopt, &f.h);
+      const washout::tune::Flight f = washout::judge::load_flight(data_dir, cases[i].file);
       steps[i] = f.h;
       verdicts[i] = washout::judge::judge(f, cases[i].machine, data_dir, {}, figures);
       std::fprintf(stderr, "\rjudge: %zu of %zu flights and machines", ++done, cases.size());

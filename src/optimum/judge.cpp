@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <filesystem>
-
 #include <washout/playback.hpp>
 #include <washout/presets.hpp>
 #include <washout/referee.hpp>
@@ -18,7 +17,8 @@ std::vector<std::string> flights(const std::string& data_dir) {
   for (const auto& e : std::filesystem::directory_iterator(data_dir + "/jsbsim")) {
     const std::string name = e.path().filename().string();
     const std::string tail = ".replay.csv";
-    if (name.size() > tail.size() && name.compare(name.size() - tail.size(), tail.size(), tail) == 0)
+    if (name.size() > tail.size() &&
+        name.compare(name.size() - tail.size(), tail.size(), tail) == 0)
       jsbsim.push_back("jsbsim/" + name);
   }
   std::sort(jsbsim.begin(), jsbsim.end());
@@ -30,10 +30,9 @@ std::vector<std::string> flights(const std::string& data_dir) {
 tune::Flight load_flight(const std::string& data_dir, const std::string& name) {
   tune::Flight f{name, {}, 0};
   const bool flightgear = name.rfind("flightgear/", 0) == 0;
-  f.frames = replay::load_frames(data_dir + "/" + name,
-                                 flightgear ? std::optional<double>(1.0 / 120) : std::nullopt, &f.h,
-                                 flightgear ? replay::InputFormat::kFlightgear
-                                            : replay::InputFormat::kReplay);
+  f.frames = replay::load_frames(
+      data_dir + "/" + name, flightgear ? std::optional<double>(1.0 / 120) : std::nullopt, &f.h,
+      flightgear ? replay::InputFormat::kFlightgear : replay::InputFormat::kReplay);
   return f;
 }
 
