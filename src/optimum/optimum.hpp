@@ -14,11 +14,14 @@
 /// - Objective: E² of the referee on the poses sent (the same cab motion, vestibular
 ///   model and dead zone as `washout score`), plus ρ Σ v², v the excursion of an actuator
 ///   beyond (1 − margin) of a limit, in units of that limit: travel, first difference / h
-///   and second difference / h² of each gantry axis at the reference point, or of each
-///   hexapod leg, and the hexapod's gimbal angles.
-/// - Gradient: exact.  Backward in time through the vestibular filters
-///   (Vestibular::adjoint); C(λ) and F(λ) and their derivatives by forward-mode automatic
-///   differentiation (Eigen's AutoDiffScalar) for the cab motion and the actuators.
+///   and second difference / h² of each gantry axis at the reference point or of each
+///   hexapod leg; the limit stage's safe set (position plus braking distance within the
+///   travel, limiter.hpp); the hexapod's gimbal angles and its dexterity (LimitStage::
+///   kDexterity).
+/// - Gradient: exact but for the dexterity's.  Backward in time through the vestibular
+///   filters (Vestibular::adjoint); C(λ) and F(λ) and their derivatives by forward-mode
+///   automatic differentiation (Eigen's AutoDiffScalar) for the cab motion and the
+///   actuators; the dexterity's by central differences, where that penalty acts.
 /// - Solver: NLopt's L-BFGS (LD_LBFGS, a well-kept library already used by `tune`),
 ///   started at neutral (never from a washout's trajectory), ρ raised tenfold per round
 ///   until no actuator passes its true limit.  The limit stage of the pipeline the
