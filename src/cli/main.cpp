@@ -273,11 +273,23 @@ void print_summary(const washout::replay::Summary& s, const Parameters& p) {
               s.perceived.total, s.perceived_fixed.total);
 }
 
-// Debian's matplotlib is for /usr/bin/python3, not whatever python3 is first on PATH.
-int run_plotter(const std::vector<std::string>& args) {
-  std::string cmd = "/usr/bin/python3 '" + std::string(WASHOUT_TOOLS_DIR) + "/plot_replays.py'";
+// A plotting script of tools/ with its arguments.  Debian's matplotlib is for
+// /usr/bin/python3, not whatever python3 is first on PATH.
+int run_plotter(const std::string& script, const std::vector<std::string>& args) {
+  std::string cmd = "/usr/bin/python3 '" + std::string(WASHOUT_TOOLS_DIR) + "/" + script + "'";
   for (const std::string& a : args) cmd += " '" + a + "'";
   return std::system(cmd.c_str());
+}
+
+// An OMCT's table as DIR/omct.csv; returns its path.
+std::string write_omct(const std::vector<washout::replay::OmctResult>& results,
+                       const fs::path& dir) {
+  fs::create_directories(dir);
+  const std::string csv = (dir / "omct.csv").string();
+  washout::io::AtomicFile f(csv);
+  washout::replay::write_omct_csv(f.stream(), results);
+  f.commit();
+  return csv;
 }
 
 struct TaskTitle {
@@ -374,7 +386,7 @@ int cmd_replay(const std::string& input, const std::string& output, const Parame
   std::printf("wrote %s\n", output.c_str());
   if (!plot.empty()) {
     const std::string title = po.preset.empty() ? fs::path(input).stem().string() : po.preset;
-    if (run_plotter({"--csv", output, "--png", plot, "--title", title}) != 0) {
+    if (run_plotter("plot_replays.py", {"--csv", output, "--png", plot, "--title", title}) != 0) {
       std::fprintf(stderr, "washout: plotting failed (needs python3-matplotlib)\n");
       return 1;
     }
@@ -451,9 +463,7 @@ int cmd_compare(const std::string& out_dir, std::string data_dir, double limit, 
   table.commit();
   std::fprintf(stderr, "wrote %s/comparison.md\n", out_dir.c_str());
   if (figures) {
-    const std::string cmd = "/usr/bin/python3 '" + std::string(WASHOUT_TOOLS_DIR) +
-                            "/plot_compare.py' '" + out_dir + "'";
-    if (std::system(cmd.c_str()) != 0) {
+    if (run_plotter("plot_compare.py", {out_dir}) != 0) {
       std::fprintf(stderr, "washout: plotting failed (needs python3-matplotlib)\n");
       return 1;
     }
@@ -509,13 +519,7 @@ int cmd_omct(const ParameterOptions& po, const std::string& algorithm,
   }
   const auto start = std::chrono::steady_clock::now();
   const auto results = washout::replay::omct(make, h, p.g);
-  fs::create_directories(out_dir);
-  const std::string csv = (fs::path(out_dir) / "omct.csv").string();
-  {
-    washout::io::AtomicFile f(csv);
-    washout::replay::write_omct_csv(f.stream(), results);
-    f.commit();
-  }
+  const std::string csv = write_omct(results, out_dir);
   std::printf(
       "%zu tests x %zu frequencies on %s (%s, h %g s) in %.1f s; wrote %s\n", results.size(),
       washout::replay::omct_frequencies().size(), machine->name.c_str(), algorithm.c_str(), h,
@@ -525,9 +529,7 @@ int cmd_omct(const ParameterOptions& po, const std::string& algorithm,
                 r.points[5].gain, r.points[5].phase_deg);
   }
   if (figures) {
-    const std::string cmd = "/usr/bin/python3 '" + std::string(WASHOUT_TOOLS_DIR) +
-                            "/plot_omct.py' '" + csv + "' '" + out_dir + "'";
-    if (std::system(cmd.c_str()) != 0) {
+    if (run_plotter("plot_omct.py", {csv, out_dir}) != 0) {
       std::fprintf(stderr, "washout: the plots failed (needs /usr/bin/python3 with matplotlib)\n");
       return 1;
     }
@@ -826,11 +828,9 @@ int cmd_judge(const std::string& out_dir, std::string data_dir, unsigned threads
       o << '\n';
     }
     o.close();
-    const std::string cmd = "/usr/bin/python3 '" + std::string(WASHOUT_TOOLS_DIR) +
-                            "/plot_perceived.py' '" + data.string() + "' '" +
-                            (fs::path(out_dir) / (stem + ".png")).string() + "' --title '" +
-                            v.flight + " on " + v.machine + "'";
-    if (std::system(cmd.c_str()) != 0) {
+    if (run_plotter("plot_perceived.py",
+                    {data.string(), (fs::path(out_dir) / (stem + ".png")).string(), "--title",
+                     v.flight + " on " + v.machine}) != 0) {
       std::fprintf(stderr, "washout: the plots failed (needs /usr/bin/python3 with matplotlib)\n");
       return 1;
     }
@@ -844,17 +844,10 @@ int cmd_judge(const std::string& out_dir, std::string data_dir, unsigned threads
     const auto results = washout::replay::omct(
         [&] { return washout::judge::session(c, 0.01, hexapod); }, 0.01, Parameters{}.g);
     const fs::path dir = fs::path(out_dir) / ("omct-" + c.algorithm);
-    fs::create_directories(dir);
-    const std::string omct_csv = (dir / "omct.csv").string();
-    {
-      washout::io::AtomicFile f(omct_csv);
-      washout::replay::write_omct_csv(f.stream(), results);
-      f.commit();
-    }
-    const std::string cmd = "/usr/bin/python3 '" + std::string(WASHOUT_TOOLS_DIR) +
-                            "/plot_omct.py' '" + omct_csv + "' '" + dir.string() + "' --label '" +
-                            c.name + ", hexapod-generic'";
-    if (std::system(cmd.c_str()) != 0) return 1;
+    const std::string omct_csv = write_omct(results, dir);
+    if (run_plotter("plot_omct.py",
+                    {omct_csv, dir.string(), "--label", c.name + ", hexapod-generic"}) != 0)
+      return 1;
     std::printf("OMCT of %s on hexapod-generic: %s\n", c.name.c_str(), dir.c_str());
   }
   return 0;
@@ -1153,7 +1146,7 @@ int cmd_report(const std::string& out_dir, std::string data_dir, double limit, b
                total, seconds, out_dir.c_str());
   if (figures) {
     std::fprintf(stderr, "plotting %zu figures...\n", total);
-    if (run_plotter({"--report", out_dir}) != 0) {
+    if (run_plotter("plot_replays.py", {"--report", out_dir}) != 0) {
       std::fprintf(stderr,
                    "washout: plotting failed (needs python3-matplotlib for /usr/bin/python3)\n");
       return 1;
