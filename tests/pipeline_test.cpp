@@ -322,5 +322,25 @@ TEST(Pipeline, StepAllocatesNothing) {
   }
 }
 
+// The same over every real flight, with the stabilised law and its yaw washout, engaged,
+// flown and parked: nothing is allocated from the first frame to the last.
+TEST(Pipeline, RealFlightsAllocateNothing) {
+  for (const test::Flight& f : test::recorded_flights()) {
+    const Parameters p = find_preset("landing-case2-stable")->parameters(f.h);
+    for (const Machine& m : builtin_machines()) {
+      Pipeline<Stepperd> pipe(Stepperd(p), m);
+      const long before = test::allocations();
+      ASSERT_EQ(pipe.engage(f.samples[0]), Status::kOk);
+      for (std::size_t k = 1; k < f.samples.size(); ++k)
+        ASSERT_EQ(pipe.step(f.samples[k]), Status::kOk) << f.name << " " << m.name << " " << k;
+      ASSERT_EQ(pipe.park(), Status::kOk);
+      for (int k = 0; k < 100000 && pipe.state() != MachineState::kParked; ++k)
+        ASSERT_EQ(pipe.idle(), Status::kOk);
+      EXPECT_EQ(pipe.state(), MachineState::kParked) << f.name << " " << m.name;
+      EXPECT_EQ(test::allocations(), before) << f.name << " " << m.name;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace washout

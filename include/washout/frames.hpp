@@ -22,7 +22,12 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>  // cross products
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <type_traits>
+#include <utility>
+
+#include "washout/sincos.hpp"
 
 namespace washout {
 
@@ -54,6 +59,8 @@ struct ConventionalAngles {
 };
 
 /// Sines and cosines of one set of angles, evaluated once and shared by C and F.
+/// For double, the three in one vector evaluation (sincos.hpp: within 2 ulp of libm);
+/// `libm` gives glibc's, as the FORTRAN listing's mode uses.
 template <class Scalar>
 struct AngleTrig {
   Scalar s_phi{0}, c_phi{1}, s_theta{0}, c_theta{1}, s_psi{0}, c_psi{1};
@@ -62,26 +69,50 @@ struct AngleTrig {
   /// sin and cos found by argument-dependent lookup as well, so that a Scalar with its
   /// own (an automatic-differentiation type: src/optimum) evaluates C and F too.
   template <class Angles>
-  explicit AngleTrig(const Angles& a)
-      : s_phi(sine(a.phi)),
-        c_phi(cosine(a.phi)),
-        s_theta(sine(a.theta)),
-        c_theta(cosine(a.theta)),
-        s_psi(sine(a.psi)),
-        c_psi(cosine(a.psi)) {}
-
- private:
-  template <class T>
-  static Scalar sine(const T& x) {
-    using std::sin;
-    return sin(x);
+  explicit AngleTrig(const Angles& a) {
+    if constexpr (std::is_same_v<Scalar, double>) {
+      std::array<double, 3> s{}, c{};
+      sincos(std::array<double, 3>{a.phi, a.theta, a.psi}, s, c);
+      *this = from(s, c);
+    } else {
+      *this = libm(a);
+    }
   }
-  template <class T>
-  static Scalar cosine(const T& x) {
+
+  /// Through the sin and cos of the C++ library (for a Scalar with its own, those).
+  template <class Angles>
+  [[nodiscard]] static AngleTrig libm(const Angles& a) {
     using std::cos;
-    return cos(x);
+    using std::sin;
+    AngleTrig t;
+    t.s_phi = sin(a.phi), t.c_phi = cos(a.phi), t.s_theta = sin(a.theta);
+    t.c_theta = cos(a.theta), t.s_psi = sin(a.psi), t.c_psi = cos(a.psi);
+    return t;
+  }
+
+  /// From sines s and cosines c of (φ, θ, ψ) starting at index i.
+  template <std::size_t N>
+  [[nodiscard]] static AngleTrig from(const std::array<Scalar, N>& s,
+                                      const std::array<Scalar, N>& c, std::size_t i = 0) {
+    AngleTrig t;
+    t.s_phi = s[i], t.c_phi = c[i], t.s_theta = s[i + 1];
+    t.c_theta = c[i + 1], t.s_psi = s[i + 2], t.c_psi = c[i + 2];
+    return t;
   }
 };
+
+/// The sines and cosines of two sets of angles (any of GimbalAngles, ConventionalAngles).
+/// For double, all six in one vector evaluation (three packets, not four).
+template <class Scalar, class A, class B>
+[[nodiscard]] std::pair<AngleTrig<Scalar>, AngleTrig<Scalar>> angle_trig(const A& a, const B& b) {
+  if constexpr (std::is_same_v<Scalar, double>) {
+    std::array<double, 6> s{}, c{};
+    sincos(std::array<double, 6>{a.phi, a.theta, a.psi, b.phi, b.theta, b.psi}, s, c);
+    return {AngleTrig<double>::from(s, c, 0), AngleTrig<double>::from(s, c, 3)};
+  } else {
+    return {AngleTrig<Scalar>(a), AngleTrig<Scalar>(b)};
+  }
+}
 
 /// Direction-cosine matrix C(λ), inertial to body, pitch-yaw-roll.  Report eq. (2.2).
 template <class Scalar>
@@ -191,10 +222,11 @@ template <class Scalar>
   t.s_psi = std::clamp(c(0, 1), Scalar(-1), Scalar(1));
   t.c_psi = std::sqrt(c(1, 1) * c(1, 1) + c(2, 1) * c(2, 1));
   if (t.c_psi > Scalar(0)) {
-    t.c_phi = c(1, 1) / t.c_psi;
-    t.s_phi = -c(2, 1) / t.c_psi;
-    t.c_theta = c(0, 0) / t.c_psi;
-    t.s_theta = -c(0, 2) / t.c_psi;
+    const Scalar sec_psi = Scalar(1) / t.c_psi;
+    t.c_phi = c(1, 1) * sec_psi;
+    t.s_phi = -c(2, 1) * sec_psi;
+    t.c_theta = c(0, 0) * sec_psi;
+    t.s_theta = -c(0, 2) * sec_psi;
   } else {
     // Gimbal lock: put all of the rotation in θ (column 3 of C holds −sin θ, cos θ).
     t.c_phi = Scalar(1);

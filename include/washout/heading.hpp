@@ -20,7 +20,9 @@
 ///   1/ω.
 
 #include <cmath>
+#include <tuple>
 
+#include "washout/frames.hpp"
 #include "washout/parameters.hpp"
 #include "washout/sample.hpp"
 
@@ -71,9 +73,8 @@ class HeadingFilter {
     r.accel.y() = -sin_ * s.accel.x() + cos_ * s.accel.y();
     if (rate_ != Scalar(0)) {
       // ẑ of the frame in body axes: the third column of C*(λ*).
-      const Scalar sp = std::sin(s.attitude.phi), cp = std::cos(s.attitude.phi);
-      const Scalar st = std::sin(s.attitude.theta), ct = std::cos(s.attitude.theta);
-      r.omega -= rate_ * Vector3<Scalar>(-st, sp * ct, cp * ct);
+      const AngleTrig<Scalar> t(s.attitude);
+      r.omega -= rate_ * Vector3<Scalar>(-t.s_theta, t.s_phi * t.c_theta, t.c_phi * t.c_theta);
     }
     return r;
   }
@@ -82,11 +83,8 @@ class HeadingFilter {
   [[nodiscard]] Scalar rate() const { return rate_; }
 
  private:
-  static Scalar wrapped(Scalar a) { return std::remainder(a, Scalar(2 * M_PI)); }
-  void update_trig() {
-    cos_ = std::cos(reference_);
-    sin_ = std::sin(reference_);
-  }
+  static Scalar wrapped(Scalar a) { return wrapped_angle(a); }
+  void update_trig() { std::tie(sin_, cos_) = sin_cos(reference_); }
 
   HeadingReference mode_ = HeadingReference::kNone;
   Scalar omega_{0}, h_{0};

@@ -41,12 +41,20 @@ inline constexpr double kJsbsimReferenceGravity =
           wrap_angle(psi_deg * kRadiansPerDegree)};
 }
 
+namespace detail {
+// C*(λ*) of a host's attitude with libm's sines and cosines: the conversion the replay
+// files of data/ were written with, to the bit.
+[[nodiscard]] inline Matrix3d host_dcm(const ConventionalAnglesd& attitude) {
+  return C_body_inertial_conventional(AngleTrig<double>::libm(attitude));
+}
+}  // namespace detail
+
 /// r̈ from the specific force in body axes (x forward, y right, z down; about (0, 0, −g)
 /// in level flight), as JSBSim's accelerations/a-pilot-{x,y,z}-ft_sec2 and FlightGear's
 /// /accelerations/pilot/{x,y,z}-accel-fps_sec publish it, with the host's g.
 [[nodiscard]] inline Vector3d inertial_from_specific_force(const ConventionalAnglesd& attitude,
                                                            const Vector3d& f_body, double g) {
-  return C_body_inertial(attitude).transpose() * f_body + Vector3d(0.0, 0.0, g);
+  return detail::host_dcm(attitude).transpose() * f_body + Vector3d(0.0, 0.0, g);
 }
 
 /// r̈ from load factors n = f/g_n in body axes, z down (level flight (0, 0, −1)), as
@@ -62,7 +70,7 @@ inline constexpr double kJsbsimReferenceGravity =
 /// gravity in it, so only the rotation.
 [[nodiscard]] inline Vector3d inertial_from_body_acceleration(const ConventionalAnglesd& attitude,
                                                               const Vector3d& a_body) {
-  return C_body_inertial(attitude).transpose() * a_body;
+  return detail::host_dcm(attitude).transpose() * a_body;
 }
 
 /// r̈ from a kinematic acceleration in north-east-down axes, m/s² or ft/s² (`scale`

@@ -8,6 +8,7 @@
 /// the cab (γ = [F′(λ_c)]⁻¹ p_λ lives where ω does, eq. 2.64).
 
 #include <cmath>
+#include <type_traits>
 
 #include "washout/frames.hpp"
 #include "washout/parameters.hpp"
@@ -43,6 +44,21 @@ template <class Scalar>
            c.accel.cwiseProduct(accel_A));
 }
 
+namespace detail {
+/// max(0, d) for d not NaN, without a branch: compilers turn `d > 0 ? d : 0` into one
+/// where it is inlined into a step, and the branch is as unpredictable as the samples.
+/// For double, one comparison and one AND in an SSE register (sincos.hpp's vector type).
+template <class Scalar>
+[[nodiscard]] Scalar positive_part(Scalar d) {
+  if constexpr (std::is_same_v<Scalar, double>) {
+    const Double2 v = {d, 0.0};
+    return reinterpret_cast<Double2>(reinterpret_cast<Bits2>(v) & (v > 0.0))[0];
+  } else {
+    return d > Scalar(0) ? d : Scalar(0);
+  }
+}
+}  // namespace detail
+
 /// The factor max(0, 1 − threshold/|x|) of the shrinkage x ↦ factor·x that minimises
 /// ½|y|² + threshold·|y| − x·y over y (Report Appendix I, eqs. I-7 to I-11).
 ///
@@ -50,11 +66,13 @@ template <class Scalar>
 /// |x| < threshold; there the penalty is not differentiable at y = 0 and the minimiser
 /// is y = 0 (0 lies in the subdifferential x − threshold·B), hence the clip.  Returns 0
 /// for x = 0, and 1 for threshold = 0 (no shrinkage).
+///
+/// Past the threshold test, written without a branch on |x| (a host's samples make it
+/// unpredictable): at x = 0, threshold/|x| is +Inf and max(0, ·) returns 0.
 template <class Scalar>
 [[nodiscard]] Scalar shrink_factor(const Vector3<Scalar>& x, Scalar threshold) {
   if (threshold == Scalar(0)) return Scalar(1);
-  const Scalar norm = x.norm();
-  return norm > threshold ? Scalar(1) - threshold / norm : Scalar(0);
+  return detail::positive_part(Scalar(1) - threshold / x.norm());
 }
 
 /// The translational washout and the quantities that made it.

@@ -10,9 +10,11 @@
 /// body rates p, q, r.  See docs/errata.md for what `Mode::kListing` and
 /// `Mode::kCorrected` do differently, and docs/conventions.md for frames and units.
 
+#include <array>
 #include <cmath>
 #include <stdexcept>
 #include <string_view>
+#include <type_traits>
 #include <utility>
 
 #include "washout/frames.hpp"
@@ -79,29 +81,25 @@ enum class Status {
 }
 
 namespace detail {
+// Whether every scalar of a struct that is its scalars alone (asserted) is finite: read as
+// one array, Σ 0·x is 0 if every x is finite and NaN if any is NaN or ±Inf (0·Inf = NaN),
+// with no overflow of finite values on the way; a few vector instructions and one branch.
+template <class Scalar, int kScalars, class T>
+[[nodiscard]] bool scalars_finite(const T& t) {
+  static_assert(std::is_standard_layout_v<T> && sizeof(T) == kScalars * sizeof(Scalar),
+                "the struct must be its scalars alone");
+  const Eigen::Map<const Eigen::Array<Scalar, kScalars, 1>> all(
+      reinterpret_cast<const Scalar*>(&t));
+  return (Scalar(0) * all).sum() == Scalar(0);
+}
 template <class Scalar>
 [[nodiscard]] bool all_finite(const AircraftSample<Scalar>& s) {
-  return std::isfinite(s.attitude.phi) && std::isfinite(s.attitude.theta) &&
-         std::isfinite(s.attitude.psi) && s.accel.allFinite() && s.omega.allFinite();
-}
-// Σ 0·v over every field: 0 if all are finite, NaN if any is NaN or ±Inf (0·Inf = NaN);
-// one branch for the whole output instead of one per number.
-template <class Scalar>
-[[nodiscard]] Scalar zero_probe(const Vector3<Scalar>& v) {
-  return (Scalar(0) * v).sum();
+  return scalars_finite<Scalar, 9>(s);
 }
 // Every field of the output, so that nothing non-finite can leave a step.
 template <class Scalar>
 [[nodiscard]] bool all_finite(const StepOutput<Scalar>& o) {
-  const auto& c = o.cab;
-  const Scalar probe = zero_probe(c.position) + zero_probe(c.velocity) +
-                       zero_probe(c.attitude.vector()) + zero_probe(c.gamma) +
-                       zero_probe(o.aircraft.alpha) + zero_probe(o.aircraft.beta) +
-                       zero_probe(o.aircraft.omega) + zero_probe(o.cab_sensed.alpha) +
-                       zero_probe(o.cab_sensed.beta) + zero_probe(o.cab_sensed.omega) +
-                       zero_probe(o.cab_accel) + zero_probe(o.a) + zero_probe(o.u) +
-                       zero_probe(o.cab_rates) + zero_probe(o.gamma_rate) + zero_probe(o.p_v);
-  return probe == Scalar(0);
+  return scalars_finite<Scalar, 48>(o);
 }
 }  // namespace detail
 
@@ -141,10 +139,10 @@ class Stepper {
 
   [[nodiscard]] const Parameters& parameters() const { return params_; }
   [[nodiscard]] bool initialized() const { return initialized_; }
-  [[nodiscard]] const CabState<Scalar>& state() const { return output_.cab; }
+  [[nodiscard]] const CabState<Scalar>& state() const { return shown().cab; }
   /// The last accepted call's result.  After `initialize` the cab diagnostics are zero
   /// and the aircraft's (α_A, β_A, ω_A) are those of the sample.
-  [[nodiscard]] const Output& output() const { return output_; }
+  [[nodiscard]] const Output& output() const { return shown(); }
 
   /// IMODE −1: cab at the origin and at rest, λ_c = λ_A (eq. 2.4), γ = 0.  The heading
   /// reference (heading.hpp) starts at the sample.
@@ -155,11 +153,14 @@ class Stepper {
     heading.initialize(raw);
     const Sample s = heading.rereferenced(raw);
     Output out;
-    const Matrix3<Scalar> C_A = C_body_inertial(s.attitude);
+    const AngleTrig<Scalar> trig_A = params_.mode == Mode::kListing
+                                         ? AngleTrig<Scalar>::libm(s.attitude)
+                                         : AngleTrig<Scalar>(s.attitude);
+    const Matrix3<Scalar> C_A = C_body_inertial_conventional(trig_A);
     out.cab.attitude = gimbal_from_dcm(C_A);  // λ_c = λ_A, eq. (2.4)
     sense_aircraft(s, C_A, out);
     if (!detail::all_finite(out)) return Status::kNonFiniteResult;
-    output_ = out;
+    shown() = out;
     heading_ = heading;
     listing_first_ = true;
     listing_prev_accel_.setZero();
@@ -183,7 +184,7 @@ class Stepper {
     if (!detail::all_finite(raw)) return Status::kNonFiniteSample;
     const HeadingFilter<Scalar> heading = heading_.advanced(raw, h);
     const Sample s = heading.rereferenced(raw);
-    Output out;
+    Output& out = spare();  // every field is assigned by the step
     const Status status =
         params_.mode == Mode::kListing ? step_listing(s, out) : step_corrected(s, h, out);
     if (status != Status::kOk) return status;
@@ -192,8 +193,8 @@ class Stepper {
       listing_prev_accel_ = out.cab_accel;  // GINTR's YD(2), YD(4), YD(6) for the next call
       listing_first_ = false;
     }
-    gamma_before_ = output_.cab.gamma;
-    output_ = out;
+    gamma_before_ = shown().cab.gamma;
+    shown_ ^= 1U;
     heading_ = heading;
     return Status::kOk;
   }
@@ -204,10 +205,11 @@ class Stepper {
   /// integrate while a limit binds).
   void continue_from(const Vector3<Scalar>& position, const Vector3<Scalar>& velocity,
                      const GimbalAngles<Scalar>& attitude) {
-    output_.cab.position = position;
-    output_.cab.velocity = velocity;
-    output_.cab.attitude = attitude;
-    output_.cab.gamma = gamma_before_;
+    CabState<Scalar>& cab = shown().cab;
+    cab.position = position;
+    cab.velocity = velocity;
+    cab.attitude = attitude;
+    cab.gamma = gamma_before_;
   }
 
   /// IMODE 0: bypass; nothing changes.
@@ -245,12 +247,13 @@ class Stepper {
 
   /// Report equations with the listing's defects fixed (docs/errata.md).
   Status step_corrected(const Sample& s, Scalar h, Output& out) const {
-    const CabState<Scalar>& x = output_.cab;
+    const CabState<Scalar>& x = shown().cab;
     // C(λ_A) straight from the conventional angles: the same matrix as eq. (2.4) then
     // (2.2), with no conversion round-off and no ψ_A = ±90° indeterminacy.
-    const Matrix3<Scalar> C_A = C_body_inertial(s.attitude);
+    // The six sines and cosines, the aircraft's and the cab's, in one evaluation.
+    const auto [trig_A, trig_c] = angle_trig<Scalar>(s.attitude, x.attitude);
+    const Matrix3<Scalar> C_A = C_body_inertial_conventional(trig_A);
     sense_aircraft(s, C_A, out);
-    const AngleTrig<Scalar> trig_c(x.attitude);
     const Matrix3<Scalar> C_c = C_body_inertial(trig_c);
 
     out.p_v = p_v(pv_coeff_, x.position, x.velocity, s.accel);  // eq. (2.93)
@@ -291,12 +294,14 @@ class Stepper {
       out.cab_rates += home;
       out.cab_sensed.omega += F_rates(trig_c) * home;
     }
-    // The law's own limits on the attitude and its rates' change (law_limits.hpp).
-    Vector3<Scalar> rates =
-        out.cab_rates + soft_attitude_cut(x.attitude.vector(), out.cab_rates, attitude_limit_);
-    rates = clip_change(rates, output_.cab_rates, h * attitude_accel_limit_);
-    out.cab_sensed.omega += F_rates(trig_c) * (rates - out.cab_rates);
-    out.cab_rates = rates;
+    if (attitude_limit_ > Scalar(0) || attitude_accel_limit_ > Scalar(0)) {
+      // The law's own limits on the attitude and its rates' change (law_limits.hpp).
+      Vector3<Scalar> rates =
+          out.cab_rates + soft_attitude_cut(x.attitude.vector(), out.cab_rates, attitude_limit_);
+      rates = clip_change(rates, shown().cab_rates, h * attitude_accel_limit_);
+      out.cab_sensed.omega += F_rates(trig_c) * (rates - out.cab_rates);
+      out.cab_rates = rates;
+    }
     fill_u(s, C_A, out);
 
     // Integration over h with the washout signals held (as GINTR holds YC), except that
@@ -308,18 +313,19 @@ class Stepper {
     const Vector3<Scalar> forcing =
         out.cab_accel + stiffness.cwiseProduct(x.position) + damping.cwiseProduct(x.velocity);
     const Scalar half_h = h / Scalar(2);
-    for (int i = 0; i < 3; ++i) {
-      Scalar v1 = (x.velocity[i] * (Scalar(1) - h * half_h * stiffness[i]) +
-                   h * (forcing[i] - stiffness[i] * x.position[i])) /
-                  (Scalar(1) + h * damping[i] + h * half_h * stiffness[i]);
-      if (accel_limit_ > Scalar(0)) {
-        // The realised acceleration (v1 − v)/h within ±LawLimits::accel (law_limits.hpp).
-        const Scalar dv = h * accel_limit_;
-        v1 = std::min(std::max(v1, x.velocity[i] - dv), x.velocity[i] + dv);
-      }
-      out.cab.position[i] = x.position[i] + half_h * (x.velocity[i] + v1);
-      out.cab.velocity[i] = v1;
+    const auto k_hh = (h * half_h) * stiffness.array();
+    const auto v = x.velocity.array();
+    Vector3<Scalar> v1 =
+        ((v * (Scalar(1) - k_hh) + h * (forcing.array() - stiffness.array() * x.position.array())) /
+         (Scalar(1) + h * damping.array() + k_hh))
+            .matrix();
+    if (accel_limit_ > Scalar(0)) {
+      // The realised acceleration (v1 − v)/h within ±LawLimits::accel (law_limits.hpp).
+      const Scalar dv = h * accel_limit_;
+      v1 = v1.array().max(v - dv).min(v + dv).matrix();
     }
+    out.cab.position = x.position + half_h * (x.velocity + v1);
+    out.cab.velocity = v1;
     out.cab.attitude = GimbalAngles<Scalar>::from_vector(x.attitude.vector() + h * out.cab_rates);
     // With a leak, backward Euler on γ̇ − γ/τ_γ (errata item 24): stable for any h.
     out.cab.gamma = (x.gamma + h * out.gamma_rate) * (h == h_ ? leak_factor_ : leak(h));
@@ -328,14 +334,16 @@ class Stepper {
 
   /// The arithmetic of the WASHFL, GINTR and DRPRC listings as printed.
   Status step_listing(const Sample& s, Output& out) const {
-    const CabState<Scalar>& x = output_.cab;
+    const CabState<Scalar>& x = shown().cab;
     // MAYBE statements: eq. (2.4), then TFM = C(λ_A) from the converted angles.
-    const Matrix3<Scalar> tfm = C_body_inertial(gimbal_from_conventional(s.attitude));
+    // The listing's arithmetic, sines and cosines included, is libm's throughout.
+    const Matrix3<Scalar> tfm = C_body_inertial(
+        AngleTrig<Scalar>::libm(gimbal_from_conventional(AngleTrig<Scalar>::libm(s.attitude))));
     sense_aircraft(s, tfm, out);
     const Vector3<Scalar>& alpha_A = out.aircraft.alpha;     // AALFA
     const Vector3<Scalar>& beta_A = out.aircraft.beta;       // ABETA
     const Vector3<Scalar> af = specific_force(s.accel, g_);  // AF
-    const AngleTrig<Scalar> trig_c(x.attitude);
+    const AngleTrig<Scalar> trig_c = AngleTrig<Scalar>::libm(x.attitude);
     const Matrix3<Scalar> cfm = C_body_inertial(trig_c);  // CFM
 
     out.p_v = p_v(pv_coeff_, x.position, x.velocity, s.accel);  // PV
@@ -384,7 +392,14 @@ class Stepper {
   // and return rates' sum and product.
   Scalar tilt_gain_fraction_, attitude_limit_, accel_limit_, attitude_accel_limit_, e1_, e0_;
   Vector3<Scalar> gamma_before_ = Vector3<Scalar>::Zero();  // γ before the last step
-  Output output_{};
+  // Two outputs: a step writes the next into the spare one and shows it only if it is
+  // accepted, so that a refused step leaves the shown one as it was, and nothing is zeroed
+  // or copied per step.
+  std::array<Output, 2> outputs_{};
+  std::size_t shown_ = 0;
+  [[nodiscard]] const Output& shown() const { return outputs_[shown_]; }
+  [[nodiscard]] Output& shown() { return outputs_[shown_]; }
+  [[nodiscard]] Output& spare() { return outputs_[shown_ ^ 1U]; }
   bool initialized_ = false;
   HeadingFilter<Scalar> heading_;  // the reference heading
   bool listing_first_ = true;      // GINTR's IFRST = 0

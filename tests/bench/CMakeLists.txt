@@ -1,6 +1,6 @@
 # Benchmarks: built with -DWASHOUT_BUILD_BENCHMARKS=ON (the `bench` preset), never run as tests.
 find_package(benchmark REQUIRED)
-add_executable(washout_bench washout_bench.cpp)
+add_executable(washout_bench washout_bench.cpp pipeline_bench.cpp)
 target_link_libraries(washout_bench PRIVATE washout_replay benchmark::benchmark)
 target_compile_definitions(washout_bench PRIVATE WASHOUT_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 washout_add_warnings(washout_bench)

@@ -24,8 +24,10 @@ int main(int argc, char** argv) {
   if (s.initialize(frames[0].sample) != washout::Status::kOk) return 1;
   double sum = 0;
   for (long i = 0; i < n; ++i) {
-    const auto& f = frames[static_cast<std::size_t>(i) % frames.size()];
-    if (s.step(f.sample) != washout::Status::kOk) (void)s.initialize(f.sample);
+    const std::size_t k = static_cast<std::size_t>(i) % frames.size();
+    const auto& f = frames[k];
+    // Each pass over the trajectory from its start, as a replay does.
+    if (k == 0 || s.step(f.sample) != washout::Status::kOk) (void)s.initialize(f.sample);
     sum += s.state().position.x();
   }
   std::printf("%g\n", sum);

@@ -160,6 +160,10 @@ void BM_Step(benchmark::State& st) {
     if (stepper.step(s[i]) != Status::kOk) (void)stepper.initialize(s[i]);
     benchmark::DoNotOptimize(stepper.state());
     i = (i + 1) & 1023;
+    // Start again every 1024 samples, as WASHFL below does: the report's law has no
+    // return to neutral, and over millions of random samples its attitude drifts to
+    // angles no cab has.
+    if (i == 0) (void)stepper.initialize(s[0]);
   }
   st.SetLabel(std::string(to_string(p.mode)) + (st.range(1) ? ", K nonzero" : ", K = 0"));
 }
@@ -229,12 +233,14 @@ void washfl_(int*, float*, float*, float*, float*, float*, float*, float*, float
              float*, float*, float*, float*, float*, float*);
 extern struct { float tfin, ck, fk, eps, weigt, xmax, ymax, zmax, fnorm; } wparam_;
 }
-// The report's WASHFL, single precision, gfortran -O2: one IMODE = +1 call.
+// The report's WASHFL, single precision, gfortran -O2: one IMODE = +1 call; range(0): 0
+// K_β = K_ω = 0, 1 both nonzero, with the parameters of BM_Step's same K.
 void BM_WashflFortran(benchmark::State& st) {
-  const Parameters p = find_preset("tracking-case2-T40")->parameters();
+  const Parameters p =
+      find_preset(st.range(0) ? "tracking-case4-T40" : "tracking-case2-T40")->parameters();
   wparam_ = {static_cast<float>(p.T),
-             0.f,
-             0.f,
+             static_cast<float>(p.K_beta),
+             static_cast<float>(p.K_omega),
              static_cast<float>(p.eps * 1e-3),
              static_cast<float>(p.k),
              10.f,
@@ -258,9 +264,9 @@ void BM_WashflFortran(benchmark::State& st) {
     i = (i + 1) & 1023;
     if (i == 0) call(-1, s[0]);
   }
-  st.SetLabel("FORTRAN listing, REAL");
+  st.SetLabel(std::string("FORTRAN listing, REAL") + (st.range(0) ? ", K nonzero" : ", K = 0"));
 }
-BENCHMARK(BM_WashflFortran);
+BENCHMARK(BM_WashflFortran)->Arg(0)->Arg(1);
 #endif
 
 }  // namespace
