@@ -557,5 +557,30 @@ TEST(Stepper, StepAllocatesNothing) {
   }
 }
 
+// After a manoeuvre, at rest in level flight, the stabilised law's leaks and returns take
+// γ and the horizontal excursion to zero: through exactly zero below kFlushBelow, never
+// through the subnormal numbers (without the flush, the state is subnormal for most of
+// this decay).  The vertical and yaw channels settle at a rounding-level offset instead.
+TEST(Stepper, DecayToRestIsNeverSubnormal) {
+  const Manoeuvre m;
+  Stepperd s(find_preset("landing-case2-stable")->parameters(0.05));
+  ASSERT_EQ(s.initialize(m.sample(0)), Status::kOk);
+  for (int i = 1; i < 400; ++i) ASSERT_EQ(s.step(m.sample(i * 0.05)), Status::kOk);
+  ASSERT_TRUE((s.state().gamma.array() != 0).all());
+  ASSERT_TRUE((s.state().position.head<2>().array() != 0).all());
+  const AircraftSampled rest{{0.0, 0.0, 0.3}, Vector3d::Zero(), Vector3d::Zero()};
+  long subnormal = 0;
+  for (long i = 0; i < 100000; ++i) {
+    ASSERT_EQ(s.step(rest), Status::kOk);
+    const auto& c = s.state();
+    for (const Vector3d& v : {c.position, c.velocity, c.attitude.vector(), c.gamma})
+      for (double x : v) subnormal += std::fpclassify(x) == FP_SUBNORMAL;
+  }
+  EXPECT_EQ(subnormal, 0);
+  EXPECT_TRUE(s.state().gamma.isZero(0.0)) << s.state().gamma.transpose();
+  EXPECT_TRUE(s.state().position.head<2>().isZero(0.0)) << s.state().position.transpose();
+  EXPECT_TRUE(s.state().velocity.head<2>().isZero(0.0)) << s.state().velocity.transpose();
+}
+
 }  // namespace
 }  // namespace washout

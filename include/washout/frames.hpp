@@ -263,6 +263,20 @@ template <class Scalar>
           atan2(c(0, 1), c(0, 0))};
 }
 
+/// Below this magnitude a decaying state (the laws' leaks and returns, the heading
+/// reference's rate) is set to exactly zero: it would otherwise pass through the subnormal
+/// numbers (below 2.2·10⁻³⁰⁸), which cost some processors a hundred cycles an operation.
+/// Far above them, so that squares and products of such states stay normal too, and far
+/// below anything a machine can show (ft, ft/s, rad).
+inline constexpr double kFlushBelow = 1e-100;
+
+namespace detail {
+template <class Scalar>
+void flush_tiny(Vector3<Scalar>& v) {
+  v = (v.array().abs() < Scalar(kFlushBelow)).select(Scalar(0), v);
+}
+}  // namespace detail
+
 using GimbalAnglesd = GimbalAngles<double>;
 using ConventionalAnglesd = ConventionalAngles<double>;
 using Vector3d = Vector3<double>;

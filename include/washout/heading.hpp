@@ -59,6 +59,8 @@ class HeadingFilter {
     next.rate_ =
         (rate_ + h * w * w * (next.heading_ - reference_) + Scalar(2) * h * w * heading_rate) /
         ((Scalar(1) + h * w) * (Scalar(1) + h * w));
+    // Settled, the rate would decay through the subnormals (frames.hpp, kFlushBelow).
+    if (std::abs(next.rate_) < Scalar(kFlushBelow)) next.rate_ = Scalar(0);
     next.reference_ = reference_ + h * next.rate_;
     next.update_trig();
     return next;

@@ -96,6 +96,15 @@ template <class Scalar>
 [[nodiscard]] bool all_finite(const AircraftSample<Scalar>& s) {
   return scalars_finite<Scalar, 9>(s);
 }
+template <class Scalar>
+void flush_tiny(CabState<Scalar>& c) {
+  flush_tiny(c.position);
+  flush_tiny(c.velocity);
+  Vector3<Scalar> a = c.attitude.vector();
+  flush_tiny(a);
+  c.attitude = GimbalAngles<Scalar>::from_vector(a);
+  flush_tiny(c.gamma);
+}
 // Every field of the output, so that nothing non-finite can leave a step.
 template <class Scalar>
 [[nodiscard]] bool all_finite(const StepOutput<Scalar>& o) {
@@ -329,6 +338,9 @@ class Stepper {
     out.cab.attitude = GimbalAngles<Scalar>::from_vector(x.attitude.vector() + h * out.cab_rates);
     // With a leak, backward Euler on γ̇ − γ/τ_γ (errata item 24): stable for any h.
     out.cab.gamma = (x.gamma + h * out.gamma_rate) * (h == h_ ? leak_factor_ : leak(h));
+    // A state decaying to rest (the leak, the returns): exactly zero below kFlushBelow
+    // rather than subnormal (frames.hpp).
+    detail::flush_tiny(out.cab);
     return Status::kOk;
   }
 

@@ -20,5 +20,5 @@
 #include "washout/sample.hpp"
 #include "washout/sensed.hpp"
 #include "washout/stepper.hpp"
-#include "washout/vestibular.hpp"
 #include "washout/version.hpp"
+#include "washout/vestibular.hpp"

@@ -9,8 +9,8 @@
 //                          counters p50, p99, p99.99 and max (ns, including one clock read)
 //   BM_PipelineDecay/M     10⁶ frames of level flight at rest after a manoeuvre: the
 //                          filters decay toward 0 through the subnormals; counters give
-//                          the mean of each tenth and how many frames had a subnormal in
-//                          the law's state
+//                          the mean of each tenth and how many frames had a subnormal
+//                          number in the state the pipeline carries
 
 #include <benchmark/benchmark.h>
 
@@ -105,10 +105,16 @@ void BM_PipelineFrames(benchmark::State& st) {
 }
 BENCHMARK(BM_PipelineFrames)->Arg(0)->Arg(1)->Iterations(1)->Unit(benchmark::kMillisecond);
 
-// Whether any scalar of the law's state is subnormal.
-bool subnormal_state(const Stepperd& law) {
-  const auto& c = law.output().cab;
-  for (const Vector3d& v : {c.position, c.velocity, c.attitude.vector(), c.gamma})
+// Whether any number the pipeline carries from step to step (the law's state, the pose
+// and actuators sent, the sent motion) is subnormal.
+bool subnormal_state(const Pipeline<Stepperd>& p) {
+  const auto& c = p.law().output().cab;
+  const Command& k = p.command();
+  for (const auto& v : {c.position, c.velocity, c.attitude.vector(), c.gamma, k.velocity, k.accel,
+                        k.gimbal_rates, k.cab_sensed.omega})
+    for (double x : v)
+      if (std::fpclassify(x) == FP_SUBNORMAL) return true;
+  for (const Vector6d& v : {k.head.vector(), k.reference.vector(), k.actuators})
     for (double x : v)
       if (std::fpclassify(x) == FP_SUBNORMAL) return true;
   return false;
@@ -135,7 +141,7 @@ void BM_PipelineDecay(benchmark::State& st) {
       benchmark::DoNotOptimize(p.step(rest));
       tenth[k / (kFrames / 10)] +=
           std::chrono::duration<double, std::nano>(Clock::now() - t0).count();
-      subnormal_frames += subnormal_state(p.law());
+      subnormal_frames += subnormal_state(p);
     }
   }
   for (std::size_t j = 0; j < 10; ++j)
