@@ -35,8 +35,8 @@ const std::vector<AircraftSampled>& sample_set() {
   return s;
 }
 
-// The floor under a step: the six sines and cosines of the aircraft's three and the
-// cab's three angles, through libm, which every step needs once each.
+// The six sines and cosines a step needs (the aircraft's three angles and the cab's three)
+// as two AngleTrig: two vector evaluations of sincos.hpp (the step itself makes one).
 void BM_SixSinCos(benchmark::State& st) {
   const auto& s = sample_set();
   std::size_t i = 0;
@@ -49,6 +49,21 @@ void BM_SixSinCos(benchmark::State& st) {
   }
 }
 BENCHMARK(BM_SixSinCos);
+
+// The same six through glibc (AngleTrig::libm), as the listing mode evaluates them.
+void BM_SixSinCosLibm(benchmark::State& st) {
+  const auto& s = sample_set();
+  std::size_t i = 0;
+  for (auto _ : st) {
+    const auto a = AngleTrig<double>::libm(s[i].attitude);
+    const auto b =
+        AngleTrig<double>::libm(GimbalAnglesd{s[i].omega.x(), s[i].omega.y(), s[i].omega.z()});
+    benchmark::DoNotOptimize(a);
+    benchmark::DoNotOptimize(b);
+    i = (i + 1) & 1023;
+  }
+}
+BENCHMARK(BM_SixSinCosLibm);
 
 void BM_C(benchmark::State& st) {
   const auto& s = sample_set();
