@@ -5,7 +5,8 @@
 /// compiler turns into SIMD instructions (SSE2 on any x86-64: two lanes), where libm
 /// makes six calls that cannot be vectorised.
 ///
-/// Method (the classic one of fdlibm's k_sin.c / k_cos.c, written branch-free):
+/// Method (the classic one of fdlibm's e_rem_pio2.c, k_sin.c and k_cos.c, whose constants
+/// are used; written branch-free):
 /// - reduction: n = nearest integer to x·2/π, r = x − n·π/2 with π/2 in three parts of
 ///   33 bits each and a tail (Cody–Waite), so that n·(each part) is exact for |n| < 2²⁰
 ///   and r keeps its relative accuracy next to the multiples of π/2;
@@ -81,6 +82,10 @@ void sincos(const std::array<double, N>& x, std::array<double, N>& s, std::array
         reinterpret_cast<detail::Double2>(reinterpret_cast<detail::Bits2>(in[k]) & ~(1ULL << 63));
     outside |= reinterpret_cast<detail::Bits2>(~(magnitude <= kReducedRange));
   }
+#ifdef __FAST_MATH__
+  // -ffast-math lets the compiler fold the rounding by the shifter away: libm instead.
+  outside[0] = 1;
+#endif
   if ((outside[0] | outside[1]) != 0) {
     for (std::size_t i = 0; i < N; ++i) {
       s[i] = std::sin(x[i]);
@@ -107,12 +112,12 @@ template <class Scalar>
   }
 }
 
-/// x − 2π·n for the integer n nearest x/2π: the angle in [−π, π] (Report eq. 2.4's
-/// headings wrapped).  The same as std::remainder(x, 2π) within an ulp of 2π·n, without
-/// its libm call, for |x| < 2³⁰ rad; beyond, std::remainder.
+/// x − 2π·n for the integer n nearest x/2π: the angle in [−π, π].  The same as std::remainder(x,
+/// 2π) within an ulp of 2π·n, without its libm call, for |x| < 2³⁰ rad; beyond, std::remainder.
 template <class Scalar>
 [[nodiscard]] Scalar wrapped_angle(Scalar x) {
   constexpr Scalar two_pi = Scalar(2 * M_PI);
+#ifndef __FAST_MATH__  // where the rounding by the shifter holds (see sincos)
   if constexpr (std::is_same_v<Scalar, double>) {
     constexpr double shifter = 6755399441055744.0;  // 1.5·2⁵²
     if (std::fabs(x) < 1073741824.0) {
@@ -120,6 +125,7 @@ template <class Scalar>
       return x - n * two_pi;
     }
   }
+#endif
   return std::remainder(x, two_pi);
 }
 
