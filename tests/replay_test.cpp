@@ -130,6 +130,22 @@ TEST(Replay, BadInputIsRefusedWithFileLineAndColumn) {
     EXPECT_NEAR(frames[i].t, 0.05 * double(i), 1e-15);
     EXPECT_EQ(frames[i].sample.attitude.phi, i < 2 ? 0.0 : 0.1) << i;
   }
+  // Filled up to kLongestFilledGap; a longer jump (the fuzzer's time of 6e9 s, which was
+  // filled until memory ran out) is refused at its row and column.
+  const double t_in = kLongestFilledGap, t_out = kLongestFilledGap + 0.1;  // after 0.05
+  auto row_at = [](double t) { return io::format_double(t) + ",0.1,0,0,1,0,0,0,0,0\n"; };
+  EXPECT_EQ(load_frames(write_file("gap_in.csv", header + row0 + row1 + row_at(t_in)), 0.05).size(),
+            1u + std::size_t(std::lround(kLongestFilledGap / 0.05)));
+  for (const double t : {t_out, 6350224008.0, 1e300}) {
+    const std::string gap = write_file("gap_out.csv", header + row0 + row1 + row_at(t));
+    try {
+      (void)load_frames(gap, 0.05);
+      ADD_FAILURE() << "a jump to " << t << " s was filled";
+    } catch (const io::CsvError& e) {
+      EXPECT_NE(std::string(e.what()).find(gap + ":4:1: time jumps by"), std::string::npos)
+          << e.what();
+    }
+  }
 }
 
 // The referee on a command file (`washout score`) reconstructs the cab's motion from the

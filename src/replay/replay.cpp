@@ -24,7 +24,9 @@ FrameClock::Verdict FrameClock::next(double t, double resolution) {
   const double tolerance = kStepJitterTolerance * h_ + 0.5 * (resolution + last_resolution_);
   last_ = t;
   last_resolution_ = resolution;
-  steps_ = std::max(1L, static_cast<long>(n));
+  // Clamped before the conversion: a time far beyond the last (a corrupt log) must not
+  // overflow it; such a frame is refused or parked by its caller.
+  steps_ = static_cast<long>(std::clamp(n, 1.0, 1e15));
   if (n < 1.0 || std::abs(dt - n * h_) > tolerance) return Verdict::kOffStep;
   return steps_ == 1 ? Verdict::kStep : Verdict::kGap;
 }
@@ -144,6 +146,13 @@ bool FrameReader::read(Frame& f) {
   }
   const double resolution = io::printed_resolution(csv_.cell(c_.t));
   if (!uniform_check_) {
+    if (last_t_ && f.t - *last_t_ > kLongestFilledGap) {
+      throw io::CsvError(csv_.path(), f.line, c_.t + 1,
+                         "time jumps by " + io::format_double(f.t - *last_t_) +
+                             " s after the last row: more than the " +
+                             io::format_double(kLongestFilledGap) +
+                             " s a replay fills (a pause or reposition: split the file there)");
+    }
     if (clock_.next(f.t, resolution) != FrameClock::Verdict::kFirst) fill_ = clock_.steps() - 1;
   } else if (clock_.h() > 0 && clock_.next(f.t, resolution) != FrameClock::Verdict::kStep) {
     throw io::CsvError(csv_.path(), f.line, c_.t + 1,

@@ -46,6 +46,13 @@ enum class InputFormat {
 /// 0.0083333329 and 0.0083333334; its socket stream prints 7 digits, 100.0083).
 inline constexpr double kStepJitterTolerance = 1e-3;
 
+/// The longest gap between two frames a replay with a given step fills, s.  Lost frames and
+/// a host slower than the step leave gaps up to a second (FlightGear's frames are up to 120
+/// of its 1/120-s steps apart); a longer one is a pause or a reposition in the log, which
+/// the live bridge does not fill either (it parks), so a replay refuses it rather than hold
+/// one frame for minutes (or, for a corrupt time, allocate without bound).
+inline constexpr double kLongestFilledGap = 10.0;
+
 /// The frame-time rule every front end applies (file replays, the C interface, the live
 /// bridge): a frame is one step after the previous one if its time differs from the
 /// previous frame's plus h by at most kStepJitterTolerance·h plus the rounding of both
@@ -108,7 +115,8 @@ struct JsbsimColumns {
 /// the FrameClock rule.  With a step given, the frames are placed on its grid by their
 /// times, as the live bridge places them: a frame n steps after the last (FrameClock's
 /// steps()) comes n times, the n − 1 before it at its time minus whole steps (a host
-/// slower than the step, as FlightGear is).  Every error names file, line and column.
+/// slower than the step, as FlightGear is), up to kLongestFilledGap.  Every error names file,
+/// line and column.
 class FrameReader {
  public:
   FrameReader(const std::string& path, std::optional<double> step,
