@@ -719,7 +719,10 @@ int cmd_optimum(const std::string& input, const std::string& output, const std::
 // machines (judge.hpp): judge.csv, judge.md (the table of docs/comparison.md), perceived
 // motion figures, and the OMCT of the best quasi-optimum and the best classical.
 int cmd_judge(const std::string& out_dir, std::string data_dir, unsigned threads, bool figures) {
-  if (!fs::exists(fs::path(data_dir) / "tracking.csv")) data_dir = WASHOUT_DATA_DIR;
+  // Without --data: ./data if it holds the tasks, else the installed data.
+  if (data_dir.empty()) data_dir = fs::exists("data/tracking.csv") ? "data" : WASHOUT_DATA_DIR;
+  if (!fs::exists(fs::path(data_dir) / "tracking.csv"))
+    throw CLI::ValidationError("--data", data_dir + " has no tracking.csv (not a data folder)");
   const std::vector<std::string> files = washout::judge::flights(data_dir);
   struct Case {
     std::string file;
@@ -1282,11 +1285,13 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   CLI::App* judge = app.add_subcommand(
       "judge", "every washout and the optimum on every task and JSBSim flight, both machines");
-  std::string judge_out = "judge", judge_data = "data";
+  std::string judge_out = "judge", judge_data;
   unsigned judge_threads = 0;
   bool judge_no_figures = false;
   judge->add_option("--out", judge_out, "output folder (judge.csv, judge.md, figures)");
-  judge->add_option("--data", judge_data, "the data folder (tracking.csv …, jsbsim/*.replay.csv)");
+  judge->add_option("--data", judge_data,
+                    "the data folder (tracking.csv …, jsbsim/*.replay.csv; default ./data if "
+                    "there, else the installed one)");
   judge->add_option("--threads", judge_threads, "worker threads (default: all cores)");
   judge->add_flag("--no-figures", judge_no_figures, "skip the figures and the OMCT");
   CLI::App* tune = app.add_subcommand(

@@ -1,0 +1,55 @@
+#!/usr/bin/env bash
+# washout judge on the first seconds of every kind of flight (the tasks, a JSBSim log, the
+# FlightGear stream): its CSV and its table agree with each other and with the definition
+# of the normalised score, (E − E_opt)/(E_fixed − E_opt), recomputed here from the E
+# columns; no washout beats the optimum; a folder without the tasks is refused.
+# Usage: judge_cli.sh WASHOUT_CLI DATA_DIR OUT_DIR
+set -euo pipefail
+cli=$1 data=$2 out=$3
+rm -rf "$out" && mkdir -p "$out/data/jsbsim" "$out/data/flightgear" "$out/data/presets"
+for f in tracking landing pullup; do head -n 62 "$data/$f.csv" > "$out/data/$f.csv"; done  # 3 s
+head -n 362 "$data/jsbsim/stall.replay.csv" > "$out/data/jsbsim/stall.replay.csv"
+head -n 40 "$data/flightgear/c172p-turn.udp.txt" > "$out/data/flightgear/c172p-turn.udp.txt"
+cp "$data"/presets/*.json "$out/data/presets/"
+
+"$cli" judge --data "$out/data" --out "$out/judge" --no-figures --threads 2 2> /dev/null \
+  > "$out/judge.txt"
+csv=$out/judge/judge.csv md=$out/judge/judge.md
+[ "$(wc -l < "$csv")" -eq $((1 + 5 * 2 * 6)) ] || { echo "expected 5 flights x 2 machines x 6 rows"; exit 1; }
+cmp -s "$md" <(sed -n '/^| flight/,/^| \*\*mean/p' "$out/judge.txt") || { echo "judge.md is not the table printed"; exit 1; }
+
+# Per row of the CSV: the case's E_fixed and E_opt are its optimum row's, no E is below
+# E_opt, and the score is recomputed; per washout (its place in the case), the mean score
+# is the table's last row.
+gawk -F, -v md="$md" '
+  function fail(m) { print "judge.csv line " NR ": " m; bad = 1; exit 1 }
+  NR == 1 { next }
+  $3 == "optimum" {
+    if ($4 != $6 || $7 != 0) fail("the optimum row is not E = E_opt, score 0")
+    E_fixed = $5; E_opt = $6; k = 0; next
+  }
+  {
+    if ($5 != E_fixed || $6 != E_opt) fail("E_fixed or E_opt differ within a case")
+    if ($4 < E_opt * (1 - 1e-5)) fail("a washout beats the optimum")
+    if ($7 == "") { k++; next }  # no score where E_fixed = E_opt
+    want = ($4 - E_opt) / (E_fixed - E_opt)  # six significant digits printed
+    if ((($7 - want) ^ 2) ^ 0.5 > 1e-4 * (1 + want)) fail("normalised score " $7 " is not " want)
+    sum[k] += $7; n[k]++; k++
+  }
+  END {
+    if (bad) exit 1
+    while ((getline line < md) > 0) if (line ~ /^\| \*\*mean/) mean = line
+    c = split(mean, cell, "|")
+    for (i = 0; i < 5; i++) {
+      got = cell[6 + i]; gsub(/[ *]/, "", got)
+      if (((got - sum[i] / n[i]) ^ 2) ^ 0.5 > 0.0051) { print "mean " i ": " got " vs " sum[i] / n[i]; exit 1 }
+    }
+  }' "$csv"
+echo "judge: 60 rows, scores recomputed, means equal to the table's"
+
+if "$cli" judge --data "$out" --out "$out/none" --no-figures 2> "$out/refused.txt"; then
+  echo "a folder without the tasks was judged"; exit 1
+fi
+grep -q "has no tracking.csv" "$out/refused.txt" && [ ! -e "$out/none" ] ||
+  { cat "$out/refused.txt"; exit 1; }
+echo "judge: a folder without the tasks refused"
