@@ -68,6 +68,31 @@ TEST(Limiter, AdmissibleSetIsWhatBrakingCanStop) {
   EXPECT_GT(checked, 1000);
 }
 
+// The stage's determinant is Eigen's (PartialPivLU), on random matrices, on singular
+// ones (a repeated row, a zero column) and on the hexapod's Jacobians.
+TEST(Limiter, DeterminantIsEigens) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  for (int n = 0; n < 2000; ++n) {
+    Matrix6d a;
+    for (int i = 0; i < 36; ++i) a(i) = U(rng) * std::pow(10.0, 3 * U(rng));
+    const double want = a.determinant();
+    EXPECT_NEAR(detail::determinant6(a), want, 1e-12 * std::abs(want)) << a;
+    a.row(n % 6) = a.row((n + 1) % 6);
+    const double hadamard = a.rowwise().norm().prod();  // |det| of any such matrix is below it
+    EXPECT_LE(std::abs(detail::determinant6(a)), 1e-13 * hadamard);
+    a.col(n % 6).setZero();
+    EXPECT_EQ(detail::determinant6(a), 0.0);
+  }
+  const Hexapod& hx = hexapod_generic().hexapod;
+  for (int n = 0; n < 200; ++n) {
+    Vector6d q;
+    for (int i = 0; i < 6; ++i) q[i] = (i < 3 ? 1.5 : 0.3) * U(rng);
+    const Matrix6d J = hx.jacobian(Pose::from_vector(q));
+    EXPECT_NEAR(detail::determinant6(J), J.determinant(), 1e-13 * std::abs(J.determinant()));
+  }
+}
+
 // Random targets, from gentle to absurd (10⁴ ft, 50 rad, 1e300, NaN, ±Inf).
 Pose wild_target(std::mt19937& rng) {
   std::uniform_real_distribution<double> U(-1.0, 1.0);

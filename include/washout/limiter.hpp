@@ -71,6 +71,30 @@ struct Actuator {
   double q = 0, v = 0, cmd = 0;
 };
 
+/// The determinant of a 6×6 matrix by Gaussian elimination with partial pivoting, as
+/// Eigen's PartialPivLU computes it, with every loop's bounds known at compile time (Eigen's
+/// unblocked LU keeps them at run time and took 15 % of a hexapod's frame).  Exactly 0 for
+/// a column that is zero below its pivot.
+[[nodiscard]] inline double determinant6(Matrix6d a) {
+  double det = 1.0;
+  for (int k = 0; k < 6; ++k) {
+    int p = k;
+    for (int i = k + 1; i < 6; ++i)
+      if (std::abs(a(i, k)) > std::abs(a(p, k))) p = i;
+    if (a(p, k) == 0.0) return 0.0;
+    if (p != k) {
+      a.row(p).swap(a.row(k));
+      det = -det;
+    }
+    det *= a(k, k);
+    for (int i = k + 1; i < 6; ++i) {
+      const double f = a(i, k) / a(k, k);
+      for (int j = k + 1; j < 6; ++j) a(i, j) -= f * a(k, j);
+    }
+  }
+  return det;
+}
+
 /// Element i of a std::array by an Eigen-style int index.
 template <class T, std::size_t N>
 [[nodiscard]] T& at(std::array<T, N>& a, int i) {
@@ -96,7 +120,7 @@ class LimitStage {
       : m_((machine.validate(), machine)),
         h_(h),
         neutral_determinant_(m_.kind == MachineKind::kHexapod
-                                 ? std::abs(m_.hexapod.jacobian(Pose{}).determinant())
+                                 ? std::abs(detail::determinant6(m_.hexapod.jacobian(Pose{})))
                                  : 0.0) {
     if (!(std::isfinite(h) && h > 0))
       throw std::invalid_argument("washout::LimitStage: h must be > 0");
@@ -183,7 +207,7 @@ class LimitStage {
     const Hexapod& hx = m_.hexapod;
     return L.allFinite() && (L.array() >= hx.leg_min).all() && (L.array() <= hx.leg_max).all() &&
            p.attitude.vector().cwiseAbs().maxCoeff() <= hx.angle_max &&
-           std::abs(hx.jacobian(p).determinant()) >= kDexterity * neutral_determinant_;
+           std::abs(detail::determinant6(hx.jacobian(p))) >= kDexterity * neutral_determinant_;
   }
 
   unsigned apply_hexapod(const Pose& target) {

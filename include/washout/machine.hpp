@@ -88,19 +88,20 @@ struct Hexapod {
 
   /// ∂L/∂q, 6×6, with q = (r, λ): row i is (n_iᵀ, −n_iᵀ Cᵀ [p_i]× F(λ)), n_i the unit
   /// vector along leg i; from ṙ_joint = ṙ + Cᵀ(ω × p_i) and ω = F λ̇ (Report eq. 2.7).
+  /// With R = Cᵀ and w_i = R p_i (the joint's arm in machine axes), R [p_i]× = [w_i]× R
+  /// and −n_iᵀ [w_i]× = (w_i × n_i)ᵀ, so the angular part is (w_i × n_i)ᵀ (R F): one 3×3
+  /// product a pose, not three a leg.
   [[nodiscard]] Matrix6d jacobian(const Pose& q) const {
     const AngleTrig<double> trig(q.attitude);
     const Matrix3d R = C_body_inertial(trig).transpose();
-    const Matrix3d F = F_rates(trig);
+    const Matrix3d RF = R * F_rates(trig);  // λ̇ ↦ ω in machine axes
     Matrix6d J;
     for (int i = 0; i < 6; ++i) {
-      const Vector3d leg = q.position + R * platform[index(i)] - base[index(i)];
+      const Vector3d w = R * platform[index(i)];
+      const Vector3d leg = q.position + w - base[index(i)];
       const Vector3d n = leg / leg.norm();
-      Matrix3d p_cross;
-      p_cross << 0, -platform[index(i)].z(), platform[index(i)].y(), platform[index(i)].z(), 0,
-          -platform[index(i)].x(), -platform[index(i)].y(), platform[index(i)].x(), 0;
       J.block<1, 3>(i, 0) = n.transpose();
-      J.block<1, 3>(i, 3) = -n.transpose() * R * p_cross * F;
+      J.block<1, 3>(i, 3) = w.cross(n).transpose() * RF;
     }
     return J;
   }
