@@ -73,8 +73,8 @@ struct Actuator {
 
 /// The determinant of a 6×6 matrix by Gaussian elimination with partial pivoting, as
 /// Eigen's PartialPivLU computes it, with every loop's bounds known at compile time (Eigen's
-/// unblocked LU keeps them at run time and took 15 % of a hexapod's frame).  Exactly 0 for
-/// a column that is zero below its pivot.
+/// unblocked LU keeps them at run time and took 15 % of a hexapod's frame).  Exactly 0 when
+/// a column is zero from the diagonal down as the elimination reaches it (no pivot).
 [[nodiscard]] inline double determinant6(Matrix6d a) {
   double det = 1.0;
   for (int k = 0; k < 6; ++k) {
