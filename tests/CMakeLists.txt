@@ -149,6 +149,8 @@ add_test(NAME CLI.TunedPresetReplays
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tune_cli.sh ${cli} ${data} ${cli_dir}/tune)
 add_test(NAME CLI.JudgeScoresAsDefined
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/judge_cli.sh ${cli} ${data} ${cli_dir}/judge)
+# 3 s in the release build; under ASan + UBSan the optimiser's ten runs took over 20 minutes.
+set_tests_properties(CLI.JudgeScoresAsDefined PROPERTIES LABELS long)
 washout_cli_test(ReplayOnHexapodSummary CMD ${cli} replay ${data}/jsbsim/steep-turn.jsbsim.csv --format jsbsim
                  -o ${cli_dir}/hexapod.csv --preset landing-case1-T10 --machine hexapod-generic --summary ${cli_dir}/hexapod.json
                  REGEX "15122 rows"
