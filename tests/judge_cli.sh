@@ -39,7 +39,7 @@ gawk -F, -v md="$md" '
   END {
     if (bad) exit 1
     while ((getline line < md) > 0) if (line ~ /^\| \*\*mean/) mean = line
-    c = split(mean, cell, "|")
+    split(mean, cell, "|")
     for (i = 0; i < 5; i++) {
       got = cell[6 + i]; gsub(/[ *]/, "", got)
       if (((got - sum[i] / n[i]) ^ 2) ^ 0.5 > 0.0051) { print "mean " i ": " got " vs " sum[i] / n[i]; exit 1 }
