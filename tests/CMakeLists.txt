@@ -229,6 +229,7 @@ gtest_discover_tests(pipeline_test DISCOVERY_TIMEOUT 60 TEST_FILTER "${torture}"
 # A washout fit for the machine: the stabilised presets (their ε fitted on the tasks) and
 # the classical on every flight (that sweep is "long": left out of the sanitizer run).
 washout_add_data_test(presets_test washout_replay)
+washout_add_data_test(batch_test washout_replay)
 washout_add_data_test(washout_fit_test washout_replay NO_DISCOVERY)
 set(fit_sweep "*EveryStablePresetAndTheClassicalStayInsideOnEveryFlight*")
 gtest_discover_tests(washout_fit_test DISCOVERY_TIMEOUT 60 TEST_FILTER "-${fit_sweep}")

@@ -27,6 +27,7 @@
 #include <type_traits>
 #include <utility>
 
+#include "washout/lanes.hpp"
 #include "washout/sincos.hpp"
 
 namespace washout {
@@ -74,6 +75,10 @@ struct AngleTrig {
       std::array<double, 3> s{}, c{};
       sincos(std::array<double, 3>{a.phi, a.theta, a.psi}, s, c);
       *this = from(s, c);
+    } else if constexpr (is_lanes_v<Scalar>) {
+      sincos(a.phi, s_phi, c_phi);
+      sincos(a.theta, s_theta, c_theta);
+      sincos(a.psi, s_psi, c_psi);
     } else {
       *this = libm(a);
     }
@@ -206,11 +211,12 @@ template <class Scalar>
 [[nodiscard]] GimbalAngles<Scalar> gimbal_from_dcm(const Matrix3<Scalar>& c) {
   using std::asin;
   using std::atan2;
-  const Scalar psi = asin(std::clamp(c(0, 1), Scalar(-1), Scalar(1)));
-  if (c(1, 1) == Scalar(0) && c(2, 1) == Scalar(0)) {
-    return {Scalar(0), atan2(c(2, 0), c(2, 2)), psi};  // exact lock: all of it in θ
-  }
-  return {atan2(-c(2, 1), c(1, 1)), atan2(-c(0, 2), c(0, 0)), psi};
+  const Scalar psi = asin(detail::clamp_unit(c(0, 1)));
+  const auto lock = c(1, 1) == Scalar(0) && c(2, 1) == Scalar(0);
+  if (all_lanes(lock)) return {Scalar(0), atan2(c(2, 0), c(2, 2)), psi};  // exact lock: all in θ
+  const GimbalAngles<Scalar> free{atan2(-c(2, 1), c(1, 1)), atan2(-c(0, 2), c(0, 0)), psi};
+  if (!any_lane(lock)) return free;
+  return {where(lock, Scalar(0), free.phi), where(lock, atan2(c(2, 0), c(2, 2)), free.theta), psi};
 }
 
 /// Sines and cosines of the gimbal angles of a DCM, without evaluating a trigonometric
@@ -218,17 +224,20 @@ template <class Scalar>
 /// θ from C₁₁, C₁₃.  At cos ψ = 0 the roll and pitch pair is taken as (0, θ + φ).
 template <class Scalar>
 [[nodiscard]] AngleTrig<Scalar> gimbal_trig_from_dcm(const Matrix3<Scalar>& c) {
+  using std::sqrt;
   AngleTrig<Scalar> t;
-  t.s_psi = std::clamp(c(0, 1), Scalar(-1), Scalar(1));
-  t.c_psi = std::sqrt(c(1, 1) * c(1, 1) + c(2, 1) * c(2, 1));
-  if (t.c_psi > Scalar(0)) {
+  t.s_psi = detail::clamp_unit(c(0, 1));
+  t.c_psi = sqrt(c(1, 1) * c(1, 1) + c(2, 1) * c(2, 1));
+  // At gimbal lock (cos ψ = 0) all of the rotation is put in θ (column 3 of C holds
+  // −sin θ, cos θ); a batch's lanes select, the scalar branches.
+  const auto free = t.c_psi > Scalar(0);
+  if (any_lane(free)) {
     const Scalar sec_psi = Scalar(1) / t.c_psi;
-    t.c_phi = c(1, 1) * sec_psi;
-    t.s_phi = -c(2, 1) * sec_psi;
-    t.c_theta = c(0, 0) * sec_psi;
-    t.s_theta = -c(0, 2) * sec_psi;
+    t.c_phi = where(free, c(1, 1) * sec_psi, Scalar(1));
+    t.s_phi = where(free, -c(2, 1) * sec_psi, Scalar(0));
+    t.c_theta = where(free, c(0, 0) * sec_psi, c(2, 2));
+    t.s_theta = where(free, -c(0, 2) * sec_psi, c(2, 0));
   } else {
-    // Gimbal lock: put all of the rotation in θ (column 3 of C holds −sin θ, cos θ).
     t.c_phi = Scalar(1);
     t.s_phi = Scalar(0);
     t.c_theta = c(2, 2);
@@ -273,7 +282,11 @@ inline constexpr double kFlushBelow = 1e-100;
 namespace detail {
 template <class Scalar>
 void flush_tiny(Vector3<Scalar>& v) {
-  v = (v.array().abs() < Scalar(kFlushBelow)).select(Scalar(0), v);
+  if constexpr (is_lanes_v<Scalar>) {
+    for (int i = 0; i < 3; ++i) v[i] = where(abs(v[i]) < Scalar(kFlushBelow), Scalar(0), v[i]);
+  } else {
+    v = (v.array().abs() < Scalar(kFlushBelow)).select(Scalar(0), v);
+  }
 }
 }  // namespace detail
 

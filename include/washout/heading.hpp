@@ -60,7 +60,8 @@ class HeadingFilter {
         (rate_ + h * w * w * (next.heading_ - reference_) + Scalar(2) * h * w * heading_rate) /
         ((Scalar(1) + h * w) * (Scalar(1) + h * w));
     // Settled, the rate would decay through the subnormals (frames.hpp, kFlushBelow).
-    if (std::abs(next.rate_) < Scalar(kFlushBelow)) next.rate_ = Scalar(0);
+    using std::abs;
+    next.rate_ = where(abs(next.rate_) < Scalar(kFlushBelow), Scalar(0), next.rate_);
     next.reference_ = reference_ + h * next.rate_;
     next.update_trig();
     return next;
@@ -73,11 +74,26 @@ class HeadingFilter {
     r.attitude.psi = wrapped(s.attitude.psi - reference_);
     r.accel.x() = cos_ * s.accel.x() + sin_ * s.accel.y();
     r.accel.y() = -sin_ * s.accel.x() + cos_ * s.accel.y();
-    if (rate_ != Scalar(0)) {
+    const auto turning = rate_ != Scalar(0);
+    if (any_lane(turning)) {
       // ẑ of the frame in body axes: the third column of C*(λ*).
       const AngleTrig<Scalar> t(s.attitude);
-      r.omega -= rate_ * Vector3<Scalar>(-t.s_theta, t.s_phi * t.c_theta, t.c_phi * t.c_theta);
+      const Scalar rate = where(turning, rate_, Scalar(0));  // a batch's lanes at rest: x − 0 = x
+      r.omega -= rate * Vector3<Scalar>(-t.s_theta, t.s_phi * t.c_theta, t.c_phi * t.c_theta);
     }
+    return r;
+  }
+
+  /// Lane by lane, a's state where m holds and b's elsewhere (a batch: batch.hpp).
+  template <class Mask>
+  [[nodiscard]] friend HeadingFilter where(const Mask& m, const HeadingFilter& a,
+                                           const HeadingFilter& b) {
+    HeadingFilter r = b;
+    r.heading_ = where(m, a.heading_, b.heading_);
+    r.reference_ = where(m, a.reference_, b.reference_);
+    r.rate_ = where(m, a.rate_, b.rate_);
+    r.cos_ = where(m, a.cos_, b.cos_);
+    r.sin_ = where(m, a.sin_, b.sin_);
     return r;
   }
 

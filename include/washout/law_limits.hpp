@@ -51,12 +51,14 @@ inline constexpr LawLimits kGantryLawLimits{25.0 * M_PI / 180.0, 15.0, 100.0 * M
 template <class Scalar>
 [[nodiscard]] Vector3<Scalar> soft_attitude_cut(const Vector3<Scalar>& attitude,
                                                 const Vector3<Scalar>& rates, Scalar limit) {
+  using std::min;
   Vector3<Scalar> cut = Vector3<Scalar>::Zero();
-  if (limit <= Scalar(0)) return cut;
+  if (all_lanes(limit <= Scalar(0))) return cut;
   for (int i = 0; i < 3; ++i) {
-    if (attitude[i] * rates[i] > Scalar(0)) {
+    const auto outward = attitude[i] * rates[i] > Scalar(0);
+    if (any_lane(outward)) {
       const Scalar r2 = (attitude[i] / limit) * (attitude[i] / limit);
-      cut[i] = -rates[i] * std::min(Scalar(1), r2 * r2);
+      cut[i] = where(outward, -rates[i] * min(Scalar(1), r2 * r2), Scalar(0));
     }
   }
   return cut;
@@ -67,7 +69,7 @@ template <class Scalar>
 template <class Scalar>
 [[nodiscard]] Vector3<Scalar> return_to_neutral(const Vector3<Scalar>& angles, Scalar tau,
                                                 Scalar rate) {
-  if (tau <= Scalar(0)) return Vector3<Scalar>::Zero();
+  if (all_lanes(tau <= Scalar(0))) return Vector3<Scalar>::Zero();
   return (-angles / tau).cwiseMax(-rate).cwiseMin(rate);
 }
 
@@ -76,7 +78,7 @@ template <class Scalar>
 template <class Scalar>
 [[nodiscard]] Vector3<Scalar> clip_change(const Vector3<Scalar>& next,
                                           const Vector3<Scalar>& before, Scalar step) {
-  if (step <= Scalar(0)) return next;
+  if (all_lanes(step <= Scalar(0))) return next;
   const Vector3<Scalar> d = Vector3<Scalar>::Constant(step);
   return next.cwiseMax(before - d).cwiseMin(before + d);
 }

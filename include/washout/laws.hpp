@@ -24,6 +24,7 @@ struct PvCoefficients {
   Vector3<Scalar> velocity;  ///< ε T³ / (3 d_i²)
   Vector3<Scalar> accel;     ///< ε T⁴ / (8 β²_Amax d_i²)
 
+  PvCoefficients() = default;  ///< unset (a batch gathers its lanes' into one)
   explicit PvCoefficients(const Parameters& p) {
     const Vector3<double> d_inv_sq(1.0 / (p.d_x * p.d_x), 1.0 / (p.d_y * p.d_y),
                                    1.0 / (p.d_z * p.d_z));
@@ -53,6 +54,8 @@ template <class Scalar>
   if constexpr (std::is_same_v<Scalar, double>) {
     const Double2 v = {d, 0.0};
     return reinterpret_cast<Double2>(reinterpret_cast<Bits2>(v) & (v > 0.0))[0];
+  } else if constexpr (is_lanes_v<Scalar>) {
+    return where(d > Scalar(0), d, Scalar(0));
   } else {
     return d > Scalar(0) ? d : Scalar(0);
   }
@@ -71,8 +74,10 @@ template <class Scalar>
 /// unpredictable): at x = 0, threshold/|x| is +Inf and max(0, ·) returns 0.
 template <class Scalar>
 [[nodiscard]] Scalar shrink_factor(const Vector3<Scalar>& x, Scalar threshold) {
-  if (threshold == Scalar(0)) return Scalar(1);
-  return detail::positive_part(Scalar(1) - threshold / x.norm());
+  const auto none = threshold == Scalar(0);
+  if (all_lanes(none)) return Scalar(1);
+  const Scalar f = detail::positive_part(Scalar(1) - threshold / x.norm());
+  return any_lane(none) ? where(none, Scalar(1), f) : f;
 }
 
 /// The translational washout and the quantities that made it.
@@ -99,11 +104,13 @@ template <class Scalar>
     const Vector3<Scalar>& pv, const Matrix3<Scalar>& C_c, const Vector3<Scalar>& alpha_A,
     const Vector3<Scalar>& beta_A, const Vector3<Scalar>& a_A, Scalar K_beta,
     Scalar beta_sq_floor = Scalar(0)) {
+  using std::max;
+  using std::sqrt;
   TranslationalWashout<Scalar> w;
   const Scalar beta_A_sq = beta_A.squaredNorm();
-  w.gain = std::max(beta_A_sq, beta_sq_floor);
+  w.gain = max(beta_A_sq, beta_sq_floor);
   w.xi = w.gain * pv + K_beta * (C_c.transpose() * beta_A);
-  w.factor = shrink_factor(w.xi, K_beta * std::sqrt(beta_A_sq));
+  w.factor = shrink_factor(w.xi, K_beta * sqrt(beta_A_sq));
   w.beta_err = w.factor * w.xi;
   w.a = w.beta_err + C_c.transpose() * alpha_A - a_A;
   return w;
@@ -128,10 +135,12 @@ template <class Scalar>
                                                            const Vector3<Scalar>& omega_A, Scalar k,
                                                            Scalar K_omega,
                                                            Scalar omega_sq_floor = Scalar(0)) {
+  using std::max;
+  using std::sqrt;
   RotationalWashout<Scalar> w;
   const Scalar omega_A_sq = omega_A.squaredNorm();
-  w.Omega = (std::max(omega_A_sq, omega_sq_floor) / k) * gamma + K_omega * omega_A;
-  w.factor = shrink_factor(w.Omega, K_omega * std::sqrt(omega_A_sq));
+  w.Omega = (max(omega_A_sq, omega_sq_floor) / k) * gamma + K_omega * omega_A;
+  w.factor = shrink_factor(w.Omega, K_omega * sqrt(omega_A_sq));
   w.omega_err = w.factor * w.Omega;
   w.omega_c = omega_A + w.omega_err;
   return w;
@@ -182,13 +191,17 @@ template <class Scalar>
   const Scalar b1 = e1 * b * P0 + e0 * b * P1;
   const Scalar b0 = e0 * b * P0;
   const Scalar p = a3 * a2;
-  const Scalar d0 = std::max(Scalar(0), b1 * (p - b1) - a3 * a3 * b0);
+  using std::max;
+  using std::sqrt;
+  const Scalar d0 = max(Scalar(0), b1 * (p - b1) - a3 * a3 * b0);
   const Scalar B = P1 * (p - Scalar(2) * b1) - a3 * a3 * P0;
   const Scalar A = P1 * P1;
-  const Scalar r = std::sqrt(B * B + Scalar(4) * A * d0);
+  const Scalar r = sqrt(B * B + Scalar(4) * A * d0);
   // The positive root of −A x² + B x + d0, written without cancellation for either sign of B.
-  if (B > Scalar(0)) return (B + r) / (Scalar(2) * A);
-  return r - B > Scalar(0) ? Scalar(2) * d0 / (r - B) : Scalar(0);
+  const auto positive = B > Scalar(0);
+  if (all_lanes(positive)) return (B + r) / (Scalar(2) * A);
+  const Scalar other = where(r - B > Scalar(0), Scalar(2) * d0 / (r - B), Scalar(0));
+  return any_lane(positive) ? where(positive, (B + r) / (Scalar(2) * A), other) : other;
 }
 
 /// η of the listing (statements 5 and 6): −[α_A/(1 − K_β/XXX) + K_β β_A]/β_A², with

@@ -86,6 +86,10 @@ class Pipeline {
   [[nodiscard]] const Law& law() const { return law_; }
   [[nodiscard]] const Command& command() const { return cmd_; }
   [[nodiscard]] double h() const { return law_.parameters().h; }
+  /// Whether the next `step` steps the law (engaging or running; not frozen or parking).
+  [[nodiscard]] bool steps_law() const {
+    return cmd_.state == MachineState::kEngaging || cmd_.state == MachineState::kRunning;
+  }
 
   /// From parked: initialises the law on the first frame and starts the engage fade.
   [[nodiscard]] Status engage(const Sample& first) {
@@ -116,7 +120,7 @@ class Pipeline {
   /// but kOk nothing changed.
   [[nodiscard]] Status step(const Sample& s) {
     if (cmd_.state == MachineState::kParked) return Status::kNotEngaged;
-    if (law_steps()) {
+    if (steps_law()) {
       const Status st = law_.step(s);
       if (st != Status::kOk) return st;
     }
@@ -133,7 +137,7 @@ class Pipeline {
   [[nodiscard]] Status step(const Sample& s, double h) {
     if (cmd_.state == MachineState::kParked) return Status::kNotEngaged;
     if (limits_ && h != this->h()) return Status::kStepLength;
-    if (law_steps()) {
+    if (steps_law()) {
       const Status st = law_.step(s, h);
       if (st != Status::kOk) return st;
     }
@@ -177,9 +181,6 @@ class Pipeline {
  private:
   explicit Pipeline(Law law) : law_(std::move(law)) {}
 
-  [[nodiscard]] bool law_steps() const {
-    return cmd_.state == MachineState::kEngaging || cmd_.state == MachineState::kRunning;
-  }
   [[nodiscard]] Pose law_pose() const { return {law_.state().position, law_.state().attitude}; }
 
   [[nodiscard]] static Pose scaled(const Pose& p, double s) {

@@ -34,7 +34,9 @@ namespace detail {
 using Double2 = double __attribute__((vector_size(16)));
 using Bits2 = std::uint64_t __attribute__((vector_size(16)));
 
-inline void sincos2(Double2 x, Double2& s, Double2& c) {
+// One packet of doubles (Double2, or a batch's wider Lanes vector) and its 64-bit lanes.
+template <class Double, class Bits>
+inline void sincos_packet(const Double& x, Double& s, Double& c) {
   constexpr double two_over_pi = 6.36619772367581382433e-01;
   constexpr double pio2_1 = 1.57079632673412561417e+00;   // first 33 bits of π/2
   constexpr double pio2_2 = 6.07710050630396597660e-11;   // next 33 bits
@@ -47,26 +49,27 @@ inline void sincos2(Double2 x, Double2& s, Double2& c) {
   constexpr double C1 = 4.16666666666666019037e-02, C2 = -1.38888888888741095749e-03,
                    C3 = 2.48015872894767294178e-05, C4 = -2.75573143513906633035e-07,
                    C5 = 2.08757232129817482790e-09, C6 = -1.13596475577881948265e-11;
-  const Double2 t = x * two_over_pi + shifter;
-  const Double2 n = t - shifter;
+  const Double t = x * two_over_pi + shifter;
+  const Double n = t - shifter;
   // n mod 4 in the low bits of t (the shifter keeps t positive and its ulp 1).
-  const Bits2 q = reinterpret_cast<Bits2>(t);
-  const Double2 r = (((x - n * pio2_1) - n * pio2_2) - n * pio2_3) - n * pio2_3t;
+  const Bits q = reinterpret_cast<Bits>(t);
+  const Double r = (((x - n * pio2_1) - n * pio2_2) - n * pio2_3) - n * pio2_3t;
   // The polynomials in z = r² by Estrin's scheme (pairs, then z², z⁴): half the chain
   // of dependent operations of Horner's, which is what a step waits for.
-  const Double2 z = r * r;
-  const Double2 z2 = z * z;
-  const Double2 z4 = z2 * z2;
-  const Double2 sin_poly = (S1 + z * S2) + z2 * (S3 + z * S4) + z4 * (S5 + z * S6);
-  const Double2 cos_poly = (C1 + z * C2) + z2 * (C3 + z * C4) + z4 * (C5 + z * C6);
-  const Double2 sin_r = r + (r * z) * sin_poly;
-  const Double2 cos_r = (1.0 - 0.5 * z) + z2 * cos_poly;
+  const Double z = r * r;
+  const Double z2 = z * z;
+  const Double z4 = z2 * z2;
+  const Double sin_poly = (S1 + z * S2) + z2 * (S3 + z * S4) + z4 * (S5 + z * S6);
+  const Double cos_poly = (C1 + z * C2) + z2 * (C3 + z * C4) + z4 * (C5 + z * C6);
+  const Double sin_r = r + (r * z) * sin_poly;
+  const Double cos_r = (1.0 - 0.5 * z) + z2 * cos_poly;
   // Quadrant q: (sin, cos) = (s, c), (c, −s), (−s, −c), (−c, s).
-  const Bits2 swap = -(q & 1U);  // all ones where q is odd
-  const Bits2 sb = reinterpret_cast<Bits2>(sin_r), cb = reinterpret_cast<Bits2>(cos_r);
-  s = reinterpret_cast<Double2>(((cb & swap) | (sb & ~swap)) ^ ((q & 2U) << 62));
-  c = reinterpret_cast<Double2>(((sb & swap) | (cb & ~swap)) ^ (((q + 1U) & 2U) << 62));
+  const Bits swap = -(q & 1U);  // all ones where q is odd
+  const Bits sb = reinterpret_cast<Bits>(sin_r), cb = reinterpret_cast<Bits>(cos_r);
+  s = reinterpret_cast<Double>(((cb & swap) | (sb & ~swap)) ^ ((q & 2U) << 62));
+  c = reinterpret_cast<Double>(((sb & swap) | (cb & ~swap)) ^ (((q + 1U) & 2U) << 62));
 }
+inline void sincos2(Double2 x, Double2& s, Double2& c) { sincos_packet<Double2, Bits2>(x, s, c); }
 }  // namespace detail
 
 /// s[i] = sin x[i], c[i] = cos x[i] for i < N.

@@ -51,6 +51,58 @@ struct StepOutput {
   Vector3<Scalar> p_v = Vector3<Scalar>::Zero();         ///< eq. (2.93)
 };
 
+/// The corrected law's constants, built once from the parameters: its scalars alone, so that
+/// a batch (batch.hpp) gathers its lanes' into one.
+template <class Scalar>
+struct LawConstants {
+  PvCoefficients<Scalar> pv;  ///< eq. (2.93)
+  Scalar g, h, k, K_beta, K_omega, damping, beta_floor_sq, omega_floor_sq, return_time,
+      return_rate, tilt_rate_max;
+  Scalar leak_time;    ///< τ_γ (0: no leak)
+  Scalar leak_factor;  ///< 1/(1 + h/τ_γ) for the configured h, or 1 without a leak
+  // The γ-gain bound's fraction (item 25), the law's own limits (item 26), and the leak
+  // and return rates' sum and product.
+  Scalar tilt_gain_fraction, attitude_limit, accel_limit, attitude_accel_limit, e1, e0;
+
+  LawConstants() = default;
+  explicit LawConstants(const Parameters& p)
+      : pv(p),
+        g(static_cast<Scalar>(p.g)),
+        h(static_cast<Scalar>(p.h)),
+        k(static_cast<Scalar>(p.k)),
+        K_beta(static_cast<Scalar>(p.K_beta)),
+        K_omega(static_cast<Scalar>(p.K_omega)),
+        damping(static_cast<Scalar>(p.gimbal_damping)),
+        beta_floor_sq(static_cast<Scalar>(p.effective_beta_floor_sq())),
+        omega_floor_sq(static_cast<Scalar>(p.omega_floor_sq)),
+        return_time(static_cast<Scalar>(p.attitude_return_time)),
+        return_rate(static_cast<Scalar>(p.attitude_return_rate)),
+        tilt_rate_max(static_cast<Scalar>(p.tilt_rate_max)),
+        leak_time(static_cast<Scalar>(p.gamma_leak_time)),
+        leak_factor(p.gamma_leak_time > 0
+                        ? static_cast<Scalar>(1.0 / (1.0 + p.h / p.gamma_leak_time))
+                        : Scalar(1)),
+        tilt_gain_fraction(static_cast<Scalar>(p.tilt_gain_fraction)),
+        attitude_limit(static_cast<Scalar>(p.limits.attitude)),
+        accel_limit(static_cast<Scalar>(p.limits.accel)),
+        attitude_accel_limit(static_cast<Scalar>(p.limits.attitude_accel)),
+        e1(static_cast<Scalar>(inverse_or_zero(p.gamma_leak_time) +
+                               inverse_or_zero(p.attitude_return_time))),
+        e0(static_cast<Scalar>(inverse_or_zero(p.gamma_leak_time) *
+                               inverse_or_zero(p.attitude_return_time))) {}
+
+  /// γ's backward-Euler leak over a step h: 1/(1 + h/τ_γ), or 1 without a leak.
+  [[nodiscard]] Scalar leak(Scalar step) const {
+    if (all_lanes(step == h)) return leak_factor;
+    const Scalar other =
+        any_lane(leak_time > Scalar(0)) ? Scalar(1) / (Scalar(1) + step / leak_time) : Scalar(1);
+    return where(step == h, leak_factor, other);
+  }
+
+ private:
+  static double inverse_or_zero(double time) { return time > 0 ? 1.0 / time : 0.0; }
+};
+
 /// WASHFL's IMODE.
 enum class Operation { kInitialize = -1, kBypass = 0, kStep = 1 };
 
@@ -84,16 +136,25 @@ namespace detail {
 // Whether every scalar of a struct that is its scalars alone (asserted) is finite: read as
 // one array, Σ 0·x is 0 if every x is finite and NaN if any is NaN or ±Inf (0·Inf = NaN),
 // with no overflow of finite values on the way; a few vector instructions and one branch.
+// For a batch (Lanes), lane by lane.
 template <class Scalar, int kScalars, class T>
-[[nodiscard]] bool scalars_finite(const T& t) {
+[[nodiscard]] auto scalars_finite(const T& t) {
   static_assert(std::is_standard_layout_v<T> && sizeof(T) == kScalars * sizeof(Scalar),
                 "the struct must be its scalars alone");
   const Eigen::Map<const Eigen::Array<Scalar, kScalars, 1>> all(
       reinterpret_cast<const Scalar*>(&t));
-  return (Scalar(0) * all).sum() == Scalar(0);
+  if constexpr (is_lanes_v<Scalar>) {
+    // Four sums side by side: Eigen adds a custom scalar's terms one after the other, a
+    // chain of kScalars dependent additions.
+    std::array<Scalar, 4> sum{Scalar(0), Scalar(0), Scalar(0), Scalar(0)};
+    for (int j = 0; j < kScalars; ++j) sum[j % 4] += Scalar(0) * all[j];
+    return (sum[0] + sum[1]) + (sum[2] + sum[3]) == Scalar(0);
+  } else {
+    return (Scalar(0) * all).sum() == Scalar(0);
+  }
 }
 template <class Scalar>
-[[nodiscard]] bool all_finite(const AircraftSample<Scalar>& s) {
+[[nodiscard]] auto all_finite(const AircraftSample<Scalar>& s) {
   return scalars_finite<Scalar, 9>(s);
 }
 template <class Scalar>
@@ -107,8 +168,125 @@ void flush_tiny(CabState<Scalar>& c) {
 }
 // Every field of the output, so that nothing non-finite can leave a step.
 template <class Scalar>
-[[nodiscard]] bool all_finite(const StepOutput<Scalar>& o) {
+[[nodiscard]] auto all_finite(const StepOutput<Scalar>& o) {
   return scalars_finite<Scalar, 48>(o);
+}
+
+// IMODE −1's output for the heading-referenced sample s whose attitude's sines and cosines
+// are trig_A: cab at the origin and at rest, λ_c = λ_A (eq. 2.4), γ = 0, the aircraft's
+// α_A, β_A, ω_A.
+template <class Scalar>
+void initial_output(const LawConstants<Scalar>& c, const AircraftSample<Scalar>& s,
+                    const AngleTrig<Scalar>& trig_A, StepOutput<Scalar>& out) {
+  out = StepOutput<Scalar>{};
+  const Matrix3<Scalar> C_A = C_body_inertial_conventional(trig_A);
+  out.cab.attitude = gimbal_from_dcm(C_A);
+  out.aircraft = sense(C_A, s.accel, s.omega, c.g);
+}
+
+// λ̇_c − λ̇_A, the rotational washout u of eq. (2.98), for the output only; the sines
+// and cosines of λ_A come from its DCM.
+template <class Scalar>
+void fill_u(const LawConstants<Scalar>& c, const AircraftSample<Scalar>& s,
+            const Matrix3<Scalar>& C_A, StepOutput<Scalar>& out) {
+  out.u = out.cab_rates - gimbal_rates(gimbal_trig_from_dcm(C_A), s.omega, c.damping);
+}
+
+/// One step of the corrected law (Report equations with the listing's defects fixed:
+/// docs/errata.md) of length h from cab state x, driven by the heading-referenced sample s;
+/// `rates_before` are the gimbal rates of the step before (the attitude-acceleration
+/// limit's).  Writes every field of `out`.  The law is written once, for a scalar and for a
+/// batch's lanes (lanes.hpp): a data-dependent branch is a `where`, a parameter's is
+/// `any_lane` (a batch's lanes share which terms are on).
+template <class Scalar>
+void step_corrected(const LawConstants<Scalar>& c, const CabState<Scalar>& x,
+                    const Vector3<Scalar>& rates_before, const AircraftSample<Scalar>& s, Scalar h,
+                    StepOutput<Scalar>& out) {
+  using std::max;
+  // C(λ_A) straight from the conventional angles: the same matrix as eq. (2.4) then
+  // (2.2), with no conversion round-off and no ψ_A = ±90° indeterminacy.
+  // The six sines and cosines, the aircraft's and the cab's, in one evaluation.
+  const auto [trig_A, trig_c] = angle_trig<Scalar>(s.attitude, x.attitude);
+  const Matrix3<Scalar> C_A = C_body_inertial_conventional(trig_A);
+  out.aircraft = sense(C_A, s.accel, s.omega, c.g);
+  const Matrix3<Scalar> C_c = C_body_inertial(trig_c);
+
+  out.p_v = p_v(c.pv, x.position, x.velocity, s.accel);  // eq. (2.93)
+  const Vector3<Scalar> a_A = specific_force(s.accel, c.g);
+  const TranslationalWashout<Scalar> tw = translational_washout(
+      out.p_v, C_c, out.aircraft.alpha, out.aircraft.beta, a_A, c.K_beta, c.beta_floor_sq);
+  out.a = tw.a;                    // eq. (2.97)
+  out.cab_accel = s.accel + tw.a;  // eq. (2.94)
+  RotationalWashout<Scalar> rw =
+      rotational_washout(x.gamma, s.omega, c.k, c.K_omega, c.omega_floor_sq);
+  if (any_lane(c.tilt_gain_fraction > Scalar(0) || c.tilt_rate_max > Scalar(0))) {
+    // The residual-tilt part of ω_c − ω_A, G·γ, bounded (errata items 24 and 25).
+    const Scalar G = rw.factor * max(s.omega.squaredNorm(), c.omega_floor_sq) / c.k;
+    const Vector3<Scalar> tilt = G * x.gamma;
+    Vector3<Scalar> bounded = tilt;
+    if (any_lane(c.tilt_gain_fraction > Scalar(0) && G > Scalar(0))) {
+      // Roll (body x) tilts the y channel, pitch (body y) the x channel.
+      const Scalar b = tw.factor * tw.gain;
+      for (const auto& [body, axis] : {std::pair{0, 1}, std::pair{1, 0}}) {
+        const Scalar G_max =
+            c.tilt_gain_fraction / (c.g * c.g) *
+            tilt_loop_gain_limit(b, c.pv.position[axis], c.pv.velocity[axis], c.e1, c.e0);
+        const auto over = G > G_max;
+        if (any_lane(over)) bounded[body] *= where(over, G_max / G, Scalar(1));
+      }
+    }
+    if (any_lane(c.tilt_rate_max > Scalar(0))) {
+      bounded = bounded.cwiseMax(-c.tilt_rate_max).cwiseMin(c.tilt_rate_max);
+    }
+    rw.omega_c += bounded - tilt;
+  }
+  out.cab_sensed = sense(C_c, out.cab_accel, rw.omega_c, c.g);  // ω_c of eq. (2.98)
+  out.gamma_rate = gamma_rate_corrected(out.cab_sensed.alpha, C_c, out.p_v);
+  out.cab_rates = gimbal_rates(trig_c, rw.omega_c, c.damping);  // eq. (2.101)
+  if (any_lane(c.return_time > Scalar(0))) {
+    // The attitude's return to neutral (errata item 23), sensed as F·λ̇ like the rest.
+    const Vector3<Scalar> home = return_to_neutral(x.attitude.vector(), c.return_time, c.return_rate);
+    out.cab_rates += home;
+    out.cab_sensed.omega += F_rates(trig_c) * home;
+  }
+  if (any_lane(c.attitude_limit > Scalar(0) || c.attitude_accel_limit > Scalar(0))) {
+    // The law's own limits on the attitude and its rates' change (law_limits.hpp).
+    Vector3<Scalar> rates =
+        out.cab_rates + soft_attitude_cut(x.attitude.vector(), out.cab_rates, c.attitude_limit);
+    rates = clip_change(rates, rates_before, h * c.attitude_accel_limit);
+    out.cab_sensed.omega += F_rates(trig_c) * (rates - out.cab_rates);
+    out.cab_rates = rates;
+  }
+  fill_u(c, s, C_A, out);
+
+  // Integration over h with the washout signals held (as GINTR holds YC), except that
+  // the excursion feedback inside a, −factor·β_A²·(p_v's r_c and ṙ_c terms) (β_A² or
+  // its floor), is taken implicitly: backward Euler in velocity, trapezoid in position.
+  // Exact for a constant acceleration and stable for any h (docs/errata.md, item 19).
+  const Vector3<Scalar> stiffness = tw.factor * tw.gain * c.pv.position;
+  const Vector3<Scalar> damping = tw.factor * tw.gain * c.pv.velocity;
+  const Vector3<Scalar> forcing =
+      out.cab_accel + stiffness.cwiseProduct(x.position) + damping.cwiseProduct(x.velocity);
+  const Scalar half_h = h / Scalar(2);
+  const auto k_hh = (h * half_h) * stiffness.array();
+  const auto v = x.velocity.array();
+  Vector3<Scalar> v1 =
+      ((v * (Scalar(1) - k_hh) + h * (forcing.array() - stiffness.array() * x.position.array())) /
+       (Scalar(1) + h * damping.array() + k_hh))
+          .matrix();
+  if (any_lane(c.accel_limit > Scalar(0))) {
+    // The realised acceleration (v1 − v)/h within ±LawLimits::accel (law_limits.hpp).
+    const Scalar dv = h * c.accel_limit;
+    v1 = v1.array().max(v - dv).min(v + dv).matrix();
+  }
+  out.cab.position = x.position + half_h * (x.velocity + v1);
+  out.cab.velocity = v1;
+  out.cab.attitude = GimbalAngles<Scalar>::from_vector(x.attitude.vector() + h * out.cab_rates);
+  // With a leak, backward Euler on γ̇ − γ/τ_γ (errata item 24): stable for any h.
+  out.cab.gamma = (x.gamma + h * out.gamma_rate) * c.leak(h);
+  // A state decaying to rest (the leak, the returns): exactly zero below kFlushBelow
+  // rather than subnormal (frames.hpp).
+  flush_tiny(out.cab);
 }
 }  // namespace detail
 
@@ -121,30 +299,7 @@ class Stepper {
 
   /// Validates the parameters (std::invalid_argument naming the field).
   explicit Stepper(const Parameters& params)
-      : params_((params.validate(), params)),
-        pv_coeff_(params_),
-        g_(static_cast<Scalar>(params_.g)),
-        h_(static_cast<Scalar>(params_.h)),
-        k_(static_cast<Scalar>(params_.k)),
-        K_beta_(static_cast<Scalar>(params_.K_beta)),
-        K_omega_(static_cast<Scalar>(params_.K_omega)),
-        damping_(static_cast<Scalar>(params_.gimbal_damping)),
-        beta_floor_sq_(static_cast<Scalar>(params_.effective_beta_floor_sq())),
-        omega_floor_sq_(static_cast<Scalar>(params_.omega_floor_sq)),
-        return_time_(static_cast<Scalar>(params_.attitude_return_time)),
-        return_rate_(static_cast<Scalar>(params_.attitude_return_rate)),
-        tilt_rate_max_(static_cast<Scalar>(params_.tilt_rate_max)),
-        leak_factor_(params_.gamma_leak_time > 0
-                         ? static_cast<Scalar>(1.0 / (1.0 + params_.h / params_.gamma_leak_time))
-                         : Scalar(1)),
-        tilt_gain_fraction_(static_cast<Scalar>(params_.tilt_gain_fraction)),
-        attitude_limit_(static_cast<Scalar>(params_.limits.attitude)),
-        accel_limit_(static_cast<Scalar>(params_.limits.accel)),
-        attitude_accel_limit_(static_cast<Scalar>(params_.limits.attitude_accel)),
-        e1_(static_cast<Scalar>(inverse_or_zero(params_.gamma_leak_time) +
-                                inverse_or_zero(params_.attitude_return_time))),
-        e0_(static_cast<Scalar>(inverse_or_zero(params_.gamma_leak_time) *
-                                inverse_or_zero(params_.attitude_return_time))) {}
+      : params_((params.validate(), params)), c_(params_) {}
 
   [[nodiscard]] const Parameters& parameters() const { return params_; }
   [[nodiscard]] bool initialized() const { return initialized_; }
@@ -158,16 +313,14 @@ class Stepper {
   [[nodiscard]] Status initialize(const Sample& raw) {
     if (!detail::all_finite(raw)) return Status::kNonFiniteSample;
     HeadingFilter<Scalar> heading(params_.heading_reference,
-                                  static_cast<Scalar>(params_.yaw_washout), h_);
+                                  static_cast<Scalar>(params_.yaw_washout), c_.h);
     heading.initialize(raw);
     const Sample s = heading.rereferenced(raw);
     Output out;
-    const AngleTrig<Scalar> trig_A = params_.mode == Mode::kListing
-                                         ? AngleTrig<Scalar>::libm(s.attitude)
-                                         : AngleTrig<Scalar>(s.attitude);
-    const Matrix3<Scalar> C_A = C_body_inertial_conventional(trig_A);
-    out.cab.attitude = gimbal_from_dcm(C_A);  // λ_c = λ_A, eq. (2.4)
-    sense_aircraft(s, C_A, out);
+    detail::initial_output(c_, s,
+                           params_.mode == Mode::kListing ? AngleTrig<Scalar>::libm(s.attitude)
+                                                          : AngleTrig<Scalar>(s.attitude),
+                           out);
     if (!detail::all_finite(out)) return Status::kNonFiniteResult;
     shown() = out;
     heading_ = heading;
@@ -179,7 +332,7 @@ class Stepper {
 
   /// IMODE +1: one step of the configured length h from the current state, driven by
   /// sample s.
-  [[nodiscard]] Status step(const Sample& raw) { return step(raw, h_); }
+  [[nodiscard]] Status step(const Sample& raw) { return step(raw, c_.h); }
 
   /// One step of length `h` (s), for a host whose frame time varies.  Corrected mode
   /// discretises each step with its own length: the implicit parts (excursion feedback,
@@ -188,15 +341,18 @@ class Stepper {
   /// and any h that is not finite and positive is refused: Status::kStepLength.
   [[nodiscard]] Status step(const Sample& raw, Scalar h) {
     if (!initialized_) return Status::kNotInitialized;
-    if (!(std::isfinite(h) && h > Scalar(0)) || (params_.mode == Mode::kListing && h != h_))
+    if (!(std::isfinite(h) && h > Scalar(0)) || (params_.mode == Mode::kListing && h != c_.h))
       return Status::kStepLength;
     if (!detail::all_finite(raw)) return Status::kNonFiniteSample;
     const HeadingFilter<Scalar> heading = heading_.advanced(raw, h);
     const Sample s = heading.rereferenced(raw);
     Output& out = spare();  // every field is assigned by the step
-    const Status status =
-        params_.mode == Mode::kListing ? step_listing(s, out) : step_corrected(s, h, out);
-    if (status != Status::kOk) return status;
+    if (params_.mode == Mode::kListing) {
+      const Status status = step_listing(s, out);
+      if (status != Status::kOk) return status;
+    } else {
+      detail::step_corrected(c_, shown().cab, shown().cab_rates, s, h, out);
+    }
     if (!detail::all_finite(out)) return Status::kNonFiniteResult;
     if (params_.mode == Mode::kListing) {
       listing_prev_accel_ = out.cab_accel;  // GINTR's YD(2), YD(4), YD(6) for the next call
@@ -235,115 +391,6 @@ class Stepper {
   }
 
  private:
-  static double inverse_or_zero(double time) { return time > 0 ? 1.0 / time : 0.0; }
-  // γ's backward-Euler leak over a step h: 1/(1 + h/τ_γ), or 1 without a leak.
-  [[nodiscard]] Scalar leak(Scalar h) const {
-    return params_.gamma_leak_time > 0
-               ? Scalar(1) / (Scalar(1) + h / static_cast<Scalar>(params_.gamma_leak_time))
-               : Scalar(1);
-  }
-
-  // Quantities both modes need at the start of a step.
-  void sense_aircraft(const Sample& s, const Matrix3<Scalar>& C_A, Output& out) const {
-    out.aircraft = sense(C_A, s.accel, s.omega, g_);
-  }
-
-  // λ̇_c − λ̇_A, the rotational washout u of eq. (2.98), for the output only; the sines
-  // and cosines of λ_A come from its DCM.
-  void fill_u(const Sample& s, const Matrix3<Scalar>& C_A, Output& out) const {
-    out.u = out.cab_rates - gimbal_rates(gimbal_trig_from_dcm(C_A), s.omega, damping_);
-  }
-
-  /// Report equations with the listing's defects fixed (docs/errata.md).
-  Status step_corrected(const Sample& s, Scalar h, Output& out) const {
-    const CabState<Scalar>& x = shown().cab;
-    // C(λ_A) straight from the conventional angles: the same matrix as eq. (2.4) then
-    // (2.2), with no conversion round-off and no ψ_A = ±90° indeterminacy.
-    // The six sines and cosines, the aircraft's and the cab's, in one evaluation.
-    const auto [trig_A, trig_c] = angle_trig<Scalar>(s.attitude, x.attitude);
-    const Matrix3<Scalar> C_A = C_body_inertial_conventional(trig_A);
-    sense_aircraft(s, C_A, out);
-    const Matrix3<Scalar> C_c = C_body_inertial(trig_c);
-
-    out.p_v = p_v(pv_coeff_, x.position, x.velocity, s.accel);  // eq. (2.93)
-    const Vector3<Scalar> a_A = specific_force(s.accel, g_);
-    const TranslationalWashout<Scalar> tw = translational_washout(
-        out.p_v, C_c, out.aircraft.alpha, out.aircraft.beta, a_A, K_beta_, beta_floor_sq_);
-    out.a = tw.a;                    // eq. (2.97)
-    out.cab_accel = s.accel + tw.a;  // eq. (2.94)
-    RotationalWashout<Scalar> rw =
-        rotational_washout(x.gamma, s.omega, k_, K_omega_, omega_floor_sq_);
-    if (tilt_gain_fraction_ > Scalar(0) || tilt_rate_max_ > Scalar(0)) {
-      // The residual-tilt part of ω_c − ω_A, G·γ, bounded (errata items 24 and 25).
-      const Scalar G = rw.factor * std::max(s.omega.squaredNorm(), omega_floor_sq_) / k_;
-      const Vector3<Scalar> tilt = G * x.gamma;
-      Vector3<Scalar> bounded = tilt;
-      if (tilt_gain_fraction_ > Scalar(0) && G > Scalar(0)) {
-        // Roll (body x) tilts the y channel, pitch (body y) the x channel.
-        const Scalar b = tw.factor * tw.gain;
-        for (const auto& [body, axis] : {std::pair{0, 1}, std::pair{1, 0}}) {
-          const Scalar G_max =
-              tilt_gain_fraction_ / (g_ * g_) *
-              tilt_loop_gain_limit(b, pv_coeff_.position[axis], pv_coeff_.velocity[axis], e1_, e0_);
-          if (G > G_max) bounded[body] *= G_max / G;
-        }
-      }
-      if (tilt_rate_max_ > Scalar(0)) {
-        bounded = bounded.cwiseMax(-tilt_rate_max_).cwiseMin(tilt_rate_max_);
-      }
-      rw.omega_c += bounded - tilt;
-    }
-    out.cab_sensed = sense(C_c, out.cab_accel, rw.omega_c, g_);  // ω_c of eq. (2.98)
-    out.gamma_rate = gamma_rate_corrected(out.cab_sensed.alpha, C_c, out.p_v);
-    out.cab_rates = gimbal_rates(trig_c, rw.omega_c, damping_);  // eq. (2.101)
-    if (return_time_ > Scalar(0)) {
-      // The attitude's return to neutral (errata item 23), sensed as F·λ̇ like the rest.
-      const Vector3<Scalar> home =
-          return_to_neutral(x.attitude.vector(), return_time_, return_rate_);
-      out.cab_rates += home;
-      out.cab_sensed.omega += F_rates(trig_c) * home;
-    }
-    if (attitude_limit_ > Scalar(0) || attitude_accel_limit_ > Scalar(0)) {
-      // The law's own limits on the attitude and its rates' change (law_limits.hpp).
-      Vector3<Scalar> rates =
-          out.cab_rates + soft_attitude_cut(x.attitude.vector(), out.cab_rates, attitude_limit_);
-      rates = clip_change(rates, shown().cab_rates, h * attitude_accel_limit_);
-      out.cab_sensed.omega += F_rates(trig_c) * (rates - out.cab_rates);
-      out.cab_rates = rates;
-    }
-    fill_u(s, C_A, out);
-
-    // Integration over h with the washout signals held (as GINTR holds YC), except that
-    // the excursion feedback inside a, −factor·β_A²·(p_v's r_c and ṙ_c terms) (β_A² or
-    // its floor), is taken implicitly: backward Euler in velocity, trapezoid in position.
-    // Exact for a constant acceleration and stable for any h (docs/errata.md, item 19).
-    const Vector3<Scalar> stiffness = tw.factor * tw.gain * pv_coeff_.position;
-    const Vector3<Scalar> damping = tw.factor * tw.gain * pv_coeff_.velocity;
-    const Vector3<Scalar> forcing =
-        out.cab_accel + stiffness.cwiseProduct(x.position) + damping.cwiseProduct(x.velocity);
-    const Scalar half_h = h / Scalar(2);
-    const auto k_hh = (h * half_h) * stiffness.array();
-    const auto v = x.velocity.array();
-    Vector3<Scalar> v1 =
-        ((v * (Scalar(1) - k_hh) + h * (forcing.array() - stiffness.array() * x.position.array())) /
-         (Scalar(1) + h * damping.array() + k_hh))
-            .matrix();
-    if (accel_limit_ > Scalar(0)) {
-      // The realised acceleration (v1 − v)/h within ±LawLimits::accel (law_limits.hpp).
-      const Scalar dv = h * accel_limit_;
-      v1 = v1.array().max(v - dv).min(v + dv).matrix();
-    }
-    out.cab.position = x.position + half_h * (x.velocity + v1);
-    out.cab.velocity = v1;
-    out.cab.attitude = GimbalAngles<Scalar>::from_vector(x.attitude.vector() + h * out.cab_rates);
-    // With a leak, backward Euler on γ̇ − γ/τ_γ (errata item 24): stable for any h.
-    out.cab.gamma = (x.gamma + h * out.gamma_rate) * (h == h_ ? leak_factor_ : leak(h));
-    // A state decaying to rest (the leak, the returns): exactly zero below kFlushBelow
-    // rather than subnormal (frames.hpp).
-    detail::flush_tiny(out.cab);
-    return Status::kOk;
-  }
-
   /// The arithmetic of the WASHFL, GINTR and DRPRC listings as printed.
   Status step_listing(const Sample& s, Output& out) const {
     const CabState<Scalar>& x = shown().cab;
@@ -351,25 +398,25 @@ class Stepper {
     // The listing's arithmetic, sines and cosines included, is libm's throughout.
     const Matrix3<Scalar> tfm = C_body_inertial(
         AngleTrig<Scalar>::libm(gimbal_from_conventional(AngleTrig<Scalar>::libm(s.attitude))));
-    sense_aircraft(s, tfm, out);
+    out.aircraft = sense(tfm, s.accel, s.omega, c_.g);
     const Vector3<Scalar>& alpha_A = out.aircraft.alpha;     // AALFA
     const Vector3<Scalar>& beta_A = out.aircraft.beta;       // ABETA
-    const Vector3<Scalar> af = specific_force(s.accel, g_);  // AF
+    const Vector3<Scalar> af = specific_force(s.accel, c_.g);  // AF
     const AngleTrig<Scalar> trig_c = AngleTrig<Scalar>::libm(x.attitude);
     const Matrix3<Scalar> cfm = C_body_inertial(trig_c);  // CFM
 
-    out.p_v = p_v(pv_coeff_, x.position, x.velocity, s.accel);  // PV
+    out.p_v = p_v(c_.pv, x.position, x.velocity, s.accel);  // PV
     const Vector3<Scalar> roa = cfm.transpose() * alpha_A;      // ROA
     const Scalar abeta2 = beta_A.squaredNorm();                 // ABETA2
     if (abeta2 == Scalar(0)) return Status::kDivisionByZero;    // ETA divides by ABETA2
     Vector3<Scalar> eta;
-    if (K_beta_ != Scalar(0)) {
+    if (c_.K_beta != Scalar(0)) {
       const Vector3<Scalar> rob = cfm.transpose() * beta_A;  // ROB
-      const Scalar xxx = std::sqrt(abeta2 * out.p_v.squaredNorm() + K_beta_ * K_beta_ +
-                                   Scalar(2) * K_beta_ * out.p_v.dot(rob));
-      if (xxx == Scalar(0) || xxx == K_beta_) return Status::kDivisionByZero;
-      eta = eta_listing(alpha_A, beta_A, abeta2, xxx, K_beta_);
-      out.a = (Scalar(1) - K_beta_ / xxx) * (abeta2 * out.p_v + K_beta_ * rob) + roa - af;
+      const Scalar xxx = std::sqrt(abeta2 * out.p_v.squaredNorm() + c_.K_beta * c_.K_beta +
+                                   Scalar(2) * c_.K_beta * out.p_v.dot(rob));
+      if (xxx == Scalar(0) || xxx == c_.K_beta) return Status::kDivisionByZero;
+      eta = eta_listing(alpha_A, beta_A, abeta2, xxx, c_.K_beta);
+      out.a = (Scalar(1) - c_.K_beta / xxx) * (abeta2 * out.p_v + c_.K_beta * rob) + roa - af;
     } else {
       eta = eta_listing(alpha_A, beta_A, abeta2, Scalar(0), Scalar(0));
       out.a = abeta2 * out.p_v + roa - af;
@@ -377,32 +424,27 @@ class Stepper {
     out.cab_accel = s.accel + out.a;  // CAX, CAY, CAZ
     // The K_ω branch's rates are overwritten at label 800, so only the linear rates
     // reach the output; the dead branch is not evaluated (it cannot change a result).
-    const Vector3<Scalar> omega_c = s.omega + s.omega.squaredNorm() * (x.gamma / k_);  // PC..RC
-    out.cab_sensed = sense(cfm, out.cab_accel, omega_c, g_);                           // CALFA
+    const Vector3<Scalar> omega_c = s.omega + s.omega.squaredNorm() * (x.gamma / c_.k);  // PC..RC
+    out.cab_sensed = sense(cfm, out.cab_accel, omega_c, c_.g);                           // CALFA
     if (trig_c.c_psi == Scalar(0)) return Status::kDivisionByZero;  // CTHTD's 1/cos ψ_c
     // CPSID is never assigned in the listing; filled from eq. (2.101).
     out.cab_rates = gimbal_rates(trig_c, out.cab_sensed.omega, Scalar(0));
-    fill_u(s, tfm, out);
+    detail::fill_u(c_, s, tfm, out);
     out.gamma_rate = -out.cab_sensed.alpha.cross(eta);  // YC(7..9)
 
     // GINTR: half step with YD of the previous call (its accelerations), full step with
     // the midpoint velocity and this call's YC; DRPRC holds YC over the step.
     const Vector3<Scalar>& accel_prev = listing_first_ ? out.cab_accel : listing_prev_accel_;
-    const Vector3<Scalar> v_mid = x.velocity + (h_ / Scalar(2)) * accel_prev;
-    out.cab.position = x.position + h_ * v_mid;
-    out.cab.velocity = x.velocity + h_ * out.cab_accel;
-    out.cab.attitude = GimbalAngles<Scalar>::from_vector(x.attitude.vector() + h_ * out.cab_rates);
-    out.cab.gamma = x.gamma + h_ * out.gamma_rate;
+    const Vector3<Scalar> v_mid = x.velocity + (c_.h / Scalar(2)) * accel_prev;
+    out.cab.position = x.position + c_.h * v_mid;
+    out.cab.velocity = x.velocity + c_.h * out.cab_accel;
+    out.cab.attitude = GimbalAngles<Scalar>::from_vector(x.attitude.vector() + c_.h * out.cab_rates);
+    out.cab.gamma = x.gamma + c_.h * out.gamma_rate;
     return Status::kOk;
   }
 
   Parameters params_;
-  PvCoefficients<Scalar> pv_coeff_;
-  Scalar g_, h_, k_, K_beta_, K_omega_, damping_, beta_floor_sq_, omega_floor_sq_, return_time_,
-      return_rate_, tilt_rate_max_, leak_factor_;
-  // The γ-gain bound's fraction (item 25), the law's own limits (item 26), and the leak
-  // and return rates' sum and product.
-  Scalar tilt_gain_fraction_, attitude_limit_, accel_limit_, attitude_accel_limit_, e1_, e0_;
+  LawConstants<Scalar> c_;
   Vector3<Scalar> gamma_before_ = Vector3<Scalar>::Zero();  // γ before the last step
   // Two outputs: a step writes the next into the spare one and shows it only if it is
   // accepted, so that a refused step leaves the shown one as it was, and nothing is zeroed

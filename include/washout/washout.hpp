@@ -2,11 +2,13 @@
 /// @file washout.hpp
 /// Umbrella header: the whole public API of the quasi-optimum washout library.
 
+#include "washout/batch.hpp"
 #include "washout/classical.hpp"
 #include "washout/frames.hpp"
 #include "washout/heading.hpp"
 #include "washout/hosts.hpp"
 #include "washout/law_limits.hpp"
+#include "washout/lanes.hpp"
 #include "washout/laws.hpp"
 #include "washout/limiter.hpp"
 #include "washout/linear.hpp"

@@ -569,27 +569,34 @@ int cmd_tune(const std::vector<std::string>& inputs, const std::vector<std::stri
   file.preset = po.preset;
   std::vector<tune::Knob> knobs;
   tune::Result r;
-  std::function<washout::replay::Summary(const tune::Flight&)> base_run, tuned_run;
+  // Mean E on some flights of the base parameters and of the tuned ones.
+  std::function<double(const std::vector<tune::Flight>&)> E_base, E_tuned;
   if (algorithm == "classical") {
     knobs = tune::classical_knobs();
     const washout::ClassicalParameters c0 = po.classical(base);
     r = tune::tune_classical(c0, base, knobs, train, machine, options);
-    base_run = tune::classical_run(c0, base, machine);
-    tuned_run = tune::classical_run(tune::apply(c0, knobs, r.values), base, machine);
+    E_base = [&, c0](const auto& fl) {
+      return tune::mean_error(tune::classical_run(c0, base, machine), fl, threads);
+    };
+    E_tuned = [&, c = tune::apply(c0, knobs, r.values)](const auto& fl) {
+      return tune::mean_error(tune::classical_run(c, base, machine), fl, threads);
+    };
   } else {
     knobs = tune::quasi_optimum_knobs(base);
     r = tune::tune_quasi_optimum(base, knobs, train, machine, options);
-    base_run = tune::quasi_optimum_run(base, machine);
-    tuned_run = tune::quasi_optimum_run(tune::apply(base, knobs, r.values), machine);
+    E_base = [&](const auto& fl) { return tune::quasi_optimum_error(base, fl, machine, threads); };
+    E_tuned = [&, p = tune::apply(base, knobs, r.values)](const auto& fl) {
+      return tune::quasi_optimum_error(p, fl, machine, threads);
+    };
   }
   std::fprintf(stderr, "\n");
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   for (std::size_t i = 0; i < knobs.size(); ++i)
     file.parameters.emplace_back(knobs[i].name, r.values[i]);
-  const double E_base_train = tune::mean_error(base_run, train, threads);
-  const double E_base_test = test.empty() ? NAN : tune::mean_error(base_run, test, threads);
-  const double E_test = test.empty() ? NAN : tune::mean_error(tuned_run, test, threads);
+  const double E_base_train = E_base(train);
+  const double E_base_test = test.empty() ? NAN : E_base(test);
+  const double E_test = test.empty() ? NAN : E_tuned(test);
   auto names = [](const std::vector<tune::Flight>& fl) {
     std::string j = "[";
     for (std::size_t i = 0; i < fl.size(); ++i) j += (i ? ",\"" : "\"") + fl[i].name + "\"";
@@ -998,31 +1005,15 @@ int cmd_sweep(const std::vector<std::string>& inputs, const std::string& output,
       jobs.push_back({p, s, t});
     }
   }
-  std::vector<washout::replay::Summary> results(jobs.size());
-  std::vector<std::string> errors(jobs.size());
-  std::atomic<std::size_t> next{0}, done{0};
+  std::vector<washout::replay::ReplayJob> replays;
+  for (const Job& j : jobs) replays.push_back({&trajectories[j.trajectory], j.p});
   const auto start = std::chrono::steady_clock::now();
-  auto worker = [&] {
-    for (std::size_t j; (j = next++) < jobs.size();) {
-      try {
-        results[j] =
-            washout::replay::replay(trajectories[jobs[j].trajectory], jobs[j].p, nullptr, machine);
-      } catch (const std::exception& e) {
-        errors[j] = e.what();
-      }
-      const std::size_t d = ++done;
-      if (d % 50 == 0 || d == jobs.size()) {
-        std::fprintf(stderr, "\r%zu/%zu replays", d, jobs.size());
-      }
-    }
-  };
   if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
-  std::vector<std::thread> pool;
-  for (unsigned i = 0; i < threads; ++i) pool.emplace_back(worker);
-  for (std::thread& t : pool) t.join();
+  const std::vector<washout::replay::ReplayOutcome> results =
+      washout::replay::replay_many(replays, machine, threads);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::fprintf(stderr, "\n%zu parameter sets x %zu trajectories on %u threads in %.3f s\n", sets,
+  std::fprintf(stderr, "%zu parameter sets x %zu trajectories on %u threads in %.3f s\n", sets,
                trajectories.size(), threads, seconds);
   washout::io::AtomicFile out(output);
   std::ostream& os = out.stream();
@@ -1031,7 +1022,7 @@ int cmd_sweep(const std::vector<std::string>& inputs, const std::string& output,
         "perceived_error,perceived_error_fixed,error\n";
   for (std::size_t j = 0; j < jobs.size(); ++j) {
     const Parameters& p = jobs[j].p;
-    const auto& r = results[j];
+    const auto& r = results[j].summary;
     os << jobs[j].set << ',' << inputs[jobs[j].trajectory];
     for (double v : {p.T,
                      p.eps,
@@ -1057,7 +1048,7 @@ int cmd_sweep(const std::vector<std::string>& inputs, const std::string& output,
                      r.perceived_fixed.total}) {
       os << ',' << washout::io::format_double(v);
     }
-    os << ',' << errors[j] << '\n';
+    os << ',' << results[j].error << '\n';
   }
   out.commit();
   std::printf("wrote %s (%zu rows)\n", output.c_str(), jobs.size());

@@ -2,11 +2,14 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <ostream>
+#include <thread>
 
 namespace washout::replay {
 
@@ -358,13 +361,7 @@ class Run final : public Session::Impl {
   // Engaged on the first frame (and on the first after a park), then stepped on every
   // frame, the engaging one included.
   void frame(const Frame& f) override {
-    if (pipe_.state() == MachineState::kParked) {
-      const Status st = pipe_.engage(f.sample);
-      if (st != Status::kOk) {
-        throw ReplayError(source_ + ":" + std::to_string(f.line) +
-                          ": engage refused: " + std::string(to_string(st)));
-      }
-    }
+    engage_if_parked(f);
     const Status st = pipe_.step(f.sample);
     if (st != Status::kOk) {
       throw ReplayError(source_ + ":" + std::to_string(f.line) + ": step at t = " +
@@ -372,6 +369,17 @@ class Run final : public Session::Impl {
     }
     record(f);
   }
+
+  // frame's first half: what a batch of runs does before it steps their laws together.
+  void engage_if_parked(const Frame& f) {
+    if (pipe_.state() != MachineState::kParked) return;
+    const Status st = pipe_.engage(f.sample);
+    if (st != Status::kOk) {
+      throw ReplayError(source_ + ":" + std::to_string(f.line) +
+                        ": engage refused: " + std::string(to_string(st)));
+    }
+  }
+  [[nodiscard]] bool steps_law() const { return pipe_.steps_law(); }
 
   Status freeze() override { return pipe_.freeze(); }
   Status resume() override { return pipe_.resume(); }
@@ -490,7 +498,117 @@ Summary run(Law law, const std::function<bool(Frame&)>& next, const Parameters& 
   return r.finish();
 }
 
+// Up to N jobs of `lanes` (indices into jobs) replayed with their laws in one BatchStepper.
+template <int N>
+void replay_batch(const std::vector<ReplayJob>& jobs, const std::vector<std::size_t>& lanes,
+                  const std::optional<Machine>& machine, std::vector<ReplayOutcome>& out) {
+  const int used = static_cast<int>(lanes.size());
+  std::array<Parameters, N> params;
+  for (int i = 0; i < N; ++i) params[i] = jobs[lanes[std::min(i, used - 1)]].p;
+  BatchStepper<N> batch(params);
+  std::vector<std::unique_ptr<Run<BatchLane<N>>>> runs;
+  std::vector<std::size_t> next(used, 0);
+  std::vector<bool> live(used, true);
+  auto finish = [&](int i, const std::string& error) {
+    live[i] = false;
+    ReplayOutcome& o = out[lanes[i]];
+    o.error = error;
+    if (error.empty()) o.summary = runs[i]->finish();
+  };
+  for (int i = 0; i < used; ++i) {
+    runs.push_back(std::make_unique<Run<BatchLane<N>>>(BatchLane<N>(batch, i), params[i],
+                                                        nullptr, "input", machine));
+    if (jobs[lanes[i]].frames->empty()) finish(i, "");
+  }
+  auto guarded = [&](int i, auto&& what) {
+    try {
+      what();
+    } catch (const std::exception& e) {
+      finish(i, e.what());
+    }
+  };
+  while (std::find(live.begin(), live.end(), true) != live.end()) {
+    typename BatchStepper<N>::Samples samples{};
+    LaneMask<N> which = LaneMask<N>::none();
+    for (int i = 0; i < used; ++i) {
+      if (!live[i]) continue;
+      const Frame& f = (*jobs[lanes[i]].frames)[next[i]];
+      guarded(i, [&] { runs[i]->engage_if_parked(f); });
+      if (live[i] && runs[i]->steps_law()) {
+        samples[i] = f.sample;
+        which.set(i, true);
+      }
+    }
+    batch.step_ahead(samples, which);
+    for (int i = 0; i < used; ++i) {
+      if (!live[i]) continue;
+      const std::vector<Frame>& frames = *jobs[lanes[i]].frames;
+      guarded(i, [&] { runs[i]->frame(frames[next[i]]); });
+      if (live[i] && ++next[i] == frames.size()) finish(i, "");
+    }
+  }
+}
+
+// What a batch's lanes must share (BatchStepper's constructor): the mode, the heading
+// reference and which optional terms are on.
+std::string batch_key(const Parameters& p) {
+  std::string key = std::to_string(static_cast<int>(p.mode)) +
+                    std::to_string(static_cast<int>(p.heading_reference));
+  for (double v : {p.tilt_gain_fraction, p.tilt_rate_max, p.attitude_return_time,
+                   p.gamma_leak_time, p.limits.attitude, p.limits.accel, p.limits.attitude_accel})
+    key += v > 0 ? '1' : '0';
+  return key;
+}
+
 }  // namespace
+
+std::vector<ReplayOutcome> replay_many(const std::vector<ReplayJob>& jobs,
+                                       const std::optional<Machine>& machine, unsigned threads) {
+  const int width = fastest_batch_width();
+  // Work items: batches of up to `width` corrected jobs of one key, and lone listing jobs.
+  std::vector<std::vector<std::size_t>> items;
+  std::map<std::string, std::vector<std::size_t>> open;
+  for (std::size_t j = 0; j < jobs.size(); ++j) {
+    if (jobs[j].p.mode != Mode::kCorrected) {
+      items.push_back({j});
+      continue;
+    }
+    std::vector<std::size_t>& b = open[batch_key(jobs[j].p)];
+    b.push_back(j);
+    if (static_cast<int>(b.size()) == width) items.push_back(std::move(b)), b.clear();
+  }
+  for (auto& [key, b] : open) {
+    if (!b.empty()) items.push_back(std::move(b));
+  }
+  std::vector<ReplayOutcome> out(jobs.size());
+  std::atomic<std::size_t> next{0};
+  auto worker = [&] {
+    for (std::size_t k; (k = next++) < items.size();) {
+      const std::vector<std::size_t>& item = items[k];
+      try {
+        const ReplayJob& first = jobs[item[0]];
+        if (first.p.mode != Mode::kCorrected) {
+          out[item[0]].summary = replay(*first.frames, first.p, nullptr, machine);
+        } else if (width == 8) {
+          replay_batch<8>(jobs, item, machine, out);
+        } else if (width == 4) {
+          replay_batch<4>(jobs, item, machine, out);
+        } else {
+          replay_batch<2>(jobs, item, machine, out);
+        }
+      } catch (const std::exception& e) {  // a lone job's error, or a batch refused whole
+        for (std::size_t j : item) out[j].error = e.what();
+      }
+    }
+  };
+  if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
+  threads = std::min<unsigned>(threads, static_cast<unsigned>(std::max<std::size_t>(items.size(), 1)));
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker);
+  worker();
+  for (std::thread& t : pool) t.join();
+  return out;
+}
 
 Session::Session(const Parameters& p, const std::optional<Machine>& machine, RowSink* sink,
                  std::string source)

@@ -324,6 +324,26 @@ class Session {
                              std::ostream* out = nullptr,
                              const std::optional<Machine>& machine = std::nullopt);
 
+/// One of many replays: frames (not owned) and the parameters to replay them with.
+struct ReplayJob {
+  const std::vector<Frame>* frames = nullptr;
+  Parameters p;
+};
+/// What a job of replay_many gave: its summary, or the message of the error that ended it.
+struct ReplayOutcome {
+  Summary summary;
+  std::string error;  ///< empty if the replay ran to the end
+};
+/// Many replays without rows (sweeps, tuning): each the summary replay(*job.frames, job.p,
+/// nullptr, machine) gives, to rounding (batch.hpp: each lane's dot products are summed in
+/// another order).  Corrected-mode jobs whose laws share their terms (BatchStepper) step
+/// together, 8 lanes where the processor has AVX-512, 4 with AVX2, else 2; each still has its
+/// own pipeline, limit stage and referee.  The rest (listing mode) run one at a time.  The
+/// batches and lone jobs share `threads` threads (0: one per core).
+[[nodiscard]] std::vector<ReplayOutcome> replay_many(const std::vector<ReplayJob>& jobs,
+                                                     const std::optional<Machine>& machine,
+                                                     unsigned threads = 0);
+
 /// The same with the classical washout; `index` supplies the weights and d of the
 /// report's index S (so that S is comparable with a quasi-optimum replay).
 [[nodiscard]] Summary replay_classical(const std::function<bool(Frame&)>& next,

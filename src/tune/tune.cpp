@@ -25,10 +25,16 @@ double from_unit(const Knob& k, double u) {
 // A refused replay (a law driven out of its domain) scores this, far above any E seen.
 constexpr double kRefused = 1e3;
 
+// A refused run's E counts as kRefused.
+double mean_of(const std::vector<double>& E) {
+  double sum = 0;
+  for (double e : E) sum += std::isfinite(e) ? e : kRefused;
+  return E.empty() ? 0.0 : sum / static_cast<double>(E.size());
+}
+
 struct Problem {
   std::vector<Knob> knobs;
-  std::function<replay::Summary(const Flight&, const std::vector<double>&)> run;
-  const std::vector<Flight>* flights;
+  std::function<double(const std::vector<double>&)> mean_E;  // over the tuning flights
   Options options;
   int evaluations = 0;
   double best = INFINITY;
@@ -37,8 +43,7 @@ struct Problem {
 double evaluate(Problem& pb, const std::vector<double>& u) {
   std::vector<double> values(u.size());
   for (std::size_t i = 0; i < u.size(); ++i) values[i] = from_unit(pb.knobs[i], u[i]);
-  const double E = mean_error([&](const Flight& f) { return pb.run(f, values); }, *pb.flights,
-                              pb.options.threads);
+  const double E = pb.mean_E(values);
   ++pb.evaluations;
   pb.best = std::min(pb.best, E);
   if (pb.options.progress) pb.options.progress(pb.evaluations, E, pb.best);
@@ -136,19 +141,21 @@ double mean_error(const std::function<replay::Summary(const Flight&)>& run,
   for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker);
   worker();
   for (std::thread& t : pool) t.join();
-  double sum = 0;
-  for (double e : E) sum += std::isfinite(e) ? e : kRefused;
-  return flights.empty() ? 0.0 : sum / static_cast<double>(flights.size());
+  return mean_of(E);
 }
 
-std::function<replay::Summary(const Flight&)> quasi_optimum_run(const Parameters& p,
-                                                                const Machine& machine) {
-  return [p, &machine](const Flight& f) {
+double quasi_optimum_error(const Parameters& p, const std::vector<Flight>& flights,
+                           const Machine& machine, unsigned threads) {
+  std::vector<replay::ReplayJob> jobs;
+  for (const Flight& f : flights) {
     Parameters q = p;
     q.h = f.h;
-    q.validate();
-    return replay::replay(f.frames, q, nullptr, machine);
-  };
+    jobs.push_back({&f.frames, q});
+  }
+  std::vector<double> E;
+  for (const replay::ReplayOutcome& o : replay::replay_many(jobs, machine, threads))
+    E.push_back(o.error.empty() ? o.summary.perceived.total : kRefused);
+  return mean_of(E);
 }
 
 std::function<replay::Summary(const Flight&)> classical_run(const ClassicalParameters& c,
@@ -167,10 +174,10 @@ Result tune_quasi_optimum(const Parameters& base, const std::vector<Knob>& knobs
                           const std::vector<Flight>& flights, const Machine& machine,
                           const Options& options) {
   Problem pb{knobs,
-             [&](const Flight& f, const std::vector<double>& v) {
-               return quasi_optimum_run(apply(base, knobs, v), machine)(f);
+             [&](const std::vector<double>& v) {
+               return quasi_optimum_error(apply(base, knobs, v), flights, machine, options.threads);
              },
-             &flights, options};
+             options};
   std::vector<double> start;
   for (const Knob& k : knobs) start.push_back(replay::parameter_value(base, k.name));
   return optimise(std::move(pb), start);
@@ -180,10 +187,11 @@ Result tune_classical(const ClassicalParameters& base, const Parameters& index,
                       const std::vector<Knob>& knobs, const std::vector<Flight>& flights,
                       const Machine& machine, const Options& options) {
   Problem pb{knobs,
-             [&](const Flight& f, const std::vector<double>& v) {
-               return classical_run(apply(base, knobs, v), index, machine)(f);
+             [&](const std::vector<double>& v) {
+               return mean_error(classical_run(apply(base, knobs, v), index, machine), flights,
+                                 options.threads);
              },
-             &flights, options};
+             options};
   std::vector<double> start;
   for (const Knob& k : knobs) start.push_back(replay::classical_value(base, k.name));
   return optimise(std::move(pb), start);

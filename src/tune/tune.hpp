@@ -68,12 +68,16 @@ struct Result {
 [[nodiscard]] ClassicalParameters apply(ClassicalParameters c, const std::vector<Knob>& knobs,
                                         const std::vector<double>& values);
 
-/// One flight's replay with these parameters (their h set to the flight's) on the machine:
+/// One flight's replay of the classical washout (h set to the flight's) on the machine:
 /// what the tuner evaluates, and what a report on other flights runs.
-[[nodiscard]] std::function<replay::Summary(const Flight&)> quasi_optimum_run(
-    const Parameters& p, const Machine& machine);
 [[nodiscard]] std::function<replay::Summary(const Flight&)> classical_run(
     const ClassicalParameters& c, const Parameters& index, const Machine& machine);
+
+/// Mean E over flights of the quasi-optimum with parameters p (h set to each flight's) on
+/// the machine, the replays' laws stepped in batches (replay::replay_many), on `threads`
+/// threads (0: all cores).  What the tuner evaluates.
+[[nodiscard]] double quasi_optimum_error(const Parameters& p, const std::vector<Flight>& flights,
+                                         const Machine& machine, unsigned threads);
 
 /// Mean E over flights (all cores), for reporting on flights not tuned on.
 [[nodiscard]] double mean_error(const std::function<replay::Summary(const Flight&)>& run,

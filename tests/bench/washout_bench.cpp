@@ -12,6 +12,7 @@
 #include <random>
 #include <sstream>
 #include <vector>
+#include <washout/batch.hpp>
 #include <washout/washout.hpp>
 
 #include "csv.hpp"
@@ -184,6 +185,42 @@ void BM_Step(benchmark::State& st) {
 }
 BENCHMARK(BM_Step<double>)->Args({0, 0})->Args({0, 1})->Args({1, 0})->Args({1, 1});
 BENCHMARK(BM_Step<float>)->Args({1, 0});
+
+// N filters of BM_Step<double>'s corrected parameters (range(0): K) stepped together by a
+// BatchStepper (batch.hpp), lane i on the samples from 128·i on: items are filter steps,
+// so items/s compares with 1/BM_Step's time.
+template <int N>
+void BM_BatchStep(benchmark::State& st) {
+  Parameters p =
+      find_preset(st.range(0) ? "tracking-case4-T40" : "tracking-case2-T40")->parameters();
+  p.eps *= 1e-3;  // as BM_Step
+  std::array<Parameters, N> params;
+  params.fill(p);
+  BatchStepper<N> batch(params);
+  const auto& s = sample_set();
+  LaneMask<N> all = LaneMask<N>::none();
+  for (int l = 0; l < N; ++l) all.set(l, true);
+  typename BatchStepper<N>::Samples in;
+  auto fill = [&](std::size_t i) {
+    for (int l = 0; l < N; ++l) in[l] = s[(i + 128 * l) & 1023];
+  };
+  std::size_t i = 0;
+  fill(0);
+  (void)batch.initialize(in, all);
+  for (auto _ : st) {
+    fill(i);
+    const auto status = batch.step(in, all);
+    benchmark::DoNotOptimize(status);
+    i = (i + 1) & 1023;
+    if (i == 0) (void)batch.initialize(in, all);  // as BM_Step
+  }
+  st.SetLabel(std::string("corrected, ") + (st.range(0) ? "K nonzero, " : "K = 0, ") +
+              std::to_string(N) + " lanes");
+  st.SetItemsProcessed(static_cast<int64_t>(st.iterations()) * N);
+}
+BENCHMARK(BM_BatchStep<2>)->Arg(1);
+BENCHMARK(BM_BatchStep<4>)->Arg(0)->Arg(1);
+BENCHMARK(BM_BatchStep<8>)->Arg(1);
 
 void BM_ReplayTask(benchmark::State& st) {
   const char* tasks[] = {"tracking", "landing", "pullup"};
