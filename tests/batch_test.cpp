@@ -246,8 +246,9 @@ TEST(ReplayMany, EachJobIsItsReplay) {
       const Summary& s = many[j].summary;
       EXPECT_EQ(s.rows, one.rows);
       EXPECT_EQ(s.limited_rows, one.limited_rows);
-      EXPECT_EQ(s.false_beta, one.false_beta);
-      EXPECT_EQ(s.false_omega, one.false_omega);
+      // A false cue is a sign: a cab cue at zero may flip it by rounding.
+      EXPECT_LE((s.false_beta - one.false_beta).cwiseAbs().maxCoeff(), 1);
+      EXPECT_LE((s.false_omega - one.false_omega).cwiseAbs().maxCoeff(), 1);
       expect_near(s.S, one.S, "S");
       expect_near(s.perceived.total, one.perceived.total, "E");
       expect_near(s.perceived_fixed.total, one.perceived_fixed.total, "E_fixed");
