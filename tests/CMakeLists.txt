@@ -199,6 +199,8 @@ washout_cli_test(SweepGrid CMD ${cli} sweep ${data}/landing.csv ${data}/pullup.c
                  --preset landing-case1-T10 --vary eps=0.01,0.1 --vary T=2:20:3 --threads 2
                  REGEX "6 parameter sets x 2 trajectories on 2 threads" EXISTS ${cli_dir}/sweep.csv
                  CONTAINS_FILE ${cli_dir}/sweep.csv CONTAINS_REGEX "5,[^,]*pullup.csv,20,0.1,")
+washout_cli_test(SweepLanesRefused EXPECT_FAIL CMD ${cli} sweep ${data}/landing.csv -o ${cli_dir}/nosweep.csv
+                 --preset landing-case1-T10 --vary T=2,10 --lanes 3 REGEX "--lanes" ABSENT ${cli_dir}/nosweep.csv)
 washout_cli_test(SweepUnknownParameter EXPECT_FAIL CMD ${cli} sweep ${data}/landing.csv -o ${cli_dir}/nosweep.csv
                  --preset landing-case1-T10 --vary speed=1,2 REGEX "unknown parameter 'speed'" ABSENT ${cli_dir}/nosweep.csv)
 washout_cli_test(SweepInvalidValue EXPECT_FAIL CMD ${cli} sweep ${data}/landing.csv -o ${cli_dir}/nosweep.csv

@@ -104,17 +104,22 @@ TYPED_TEST(Batch, EveryLaneIsItsStepperWithTheReportsPresets) {
   run_against_steppers<TypeParam::kLanes>(kPresets, 9, 1000);
 }
 
+template <int N>
+std::array<Parameters, N> every_lane(const Parameters& p) {
+  std::array<Parameters, N> a;
+  a.fill(p);
+  return a;
+}
+
 TYPED_TEST(Batch, RefusedLanesAreUnchangedAndTheOthersGoOn) {
   constexpr int N = TypeParam::kLanes;
   const test::Flight f = test::recorded_flight("landing.csv");
-  std::array<Parameters, N> params;
-  params.fill(kStablePresets[7].parameters(f.h));
+  const auto params = every_lane<N>(kStablePresets[7].parameters(f.h));
   BatchStepper<N> batch(params);
   Stepperd scalar(params[0]);
   typename BatchStepper<N>::Samples s{};
   s.fill(f.samples[0]);
-  LaneMask<N> all = LaneMask<N>::none();
-  for (int i = 0; i < N; ++i) all.set(i, true);
+  const LaneMask<N> all = LaneMask<N>::all();
   // Lane 1 is not initialised: it refuses to step.
   LaneMask<N> first = all;
   first.set(1, false);
@@ -147,13 +152,11 @@ TYPED_TEST(Batch, RefusedLanesAreUnchangedAndTheOthersGoOn) {
 TYPED_TEST(Batch, ContinueFromIsTheSteppersForItsLaneAlone) {
   constexpr int N = TypeParam::kLanes;
   const test::Flight f = test::recorded_flight("pullup.csv");
-  std::array<Parameters, N> params;
-  params.fill(kStablePresets[8].parameters(f.h));
+  const auto params = every_lane<N>(kStablePresets[8].parameters(f.h));
   BatchStepper<N> batch(params);
   Stepperd moved(params[0]), kept(params[0]);
   typename BatchStepper<N>::Samples s{};
-  LaneMask<N> all = LaneMask<N>::none();
-  for (int i = 0; i < N; ++i) all.set(i, true);
+  const LaneMask<N> all = LaneMask<N>::all();
   s.fill(f.samples[0]);
   (void)batch.initialize(s, all);
   ASSERT_EQ(moved.initialize(s[0]), Status::kOk);
@@ -261,6 +264,25 @@ TEST(ReplayMany, EachJobIsItsReplay) {
       expect_near(s.leg_max, one.leg_max, "leg_max");
     }
     EXPECT_FALSE(many.back().error.empty());  // the NaN was refused
+    // Every width gives the same results, to the bit (the same operations in every lane),
+    // and one at a time (lanes = 1) is replay itself.
+    for (int lanes : {2, 4, 8}) {
+      const std::vector<ReplayOutcome> other = replay_many(jobs, machine, 1, lanes);
+      for (std::size_t j = 0; j < jobs.size(); ++j) {
+        EXPECT_EQ(other[j].error, many[j].error);
+        EXPECT_EQ(other[j].summary.perceived.total, many[j].summary.perceived.total)
+            << lanes << " lanes, job " << j;
+        EXPECT_EQ(other[j].summary.S, many[j].summary.S) << lanes << " lanes, job " << j;
+        EXPECT_EQ(other[j].summary.peak, many[j].summary.peak) << lanes << " lanes, job " << j;
+      }
+    }
+    const std::vector<ReplayOutcome> alone = replay_many(jobs, machine, 2, 1);
+    for (std::size_t j = 0; j + 1 < jobs.size(); ++j) {
+      const Summary one = replay(*jobs[j].frames, jobs[j].p, nullptr, machine);
+      EXPECT_EQ(alone[j].summary.perceived.total, one.perceived.total) << "job " << j;
+      EXPECT_EQ(alone[j].summary.S, one.S) << "job " << j;
+    }
+    EXPECT_EQ(alone.back().error, many.back().error);
   }
 }
 

@@ -35,14 +35,14 @@ constexpr int packet_scalars() {
   return k;
 }
 template <int N, class Packet, class Scalars>
-void set_lane(Packet& p, int lane, const Scalars& x) {
+void set_lane(Packet& p, std::size_t lane, const Scalars& x) {
   constexpr int k = packet_scalars<N, Packet, Scalars>();
   auto* to = reinterpret_cast<Lanes<N>*>(&p);
   const auto* from = reinterpret_cast<const double*>(&x);
   for (int j = 0; j < k; ++j) to[j].v[lane] = from[j];
 }
 template <int N, class Scalars, class Packet>
-[[nodiscard]] Scalars get_lane(const Packet& p, int lane) {
+[[nodiscard]] Scalars get_lane(const Packet& p, std::size_t lane) {
   constexpr int k = packet_scalars<N, Packet, Scalars>();
   Scalars x;
   const auto* from = reinterpret_cast<const Lanes<N>*>(&p);
@@ -52,6 +52,12 @@ template <int N, class Scalars, class Packet>
 }
 #if (defined(__GNUC__) || defined(__clang__)) && defined(__x86_64__) && !defined(__AVX2__)
 #define WASHOUT_BATCH_AVX2 1
+#if !defined(__clang__)
+// AVX-512 brings FMA, which GCC would fuse into the law's products and sums (other
+// roundings than the other widths'); GCC's optimize attribute turns that off for the whole
+// flattened step, clang has no such attribute, hence GCC only.
+#define WASHOUT_BATCH_AVX512 1
+#endif
 // Whether this processor runs AVX2 (asked once).
 [[nodiscard]] inline bool has_avx2() {
   static const bool yes = __builtin_cpu_supports("avx2");
@@ -78,7 +84,9 @@ void select_into(const LaneMask<N>& m, const Packet& a, Packet& b) {
 /// (docs/performance.md).
 [[nodiscard]] inline int fastest_batch_width() {
 #if defined(WASHOUT_BATCH_AVX2)
+#ifdef WASHOUT_BATCH_AVX512
   if (detail::has_avx512f()) return 8;
+#endif
   if (detail::has_avx2()) return 4;
 #elif defined(__AVX512F__)
   return 8;
@@ -97,6 +105,7 @@ class BatchStepper {
   using Mask = LaneMask<N>;
   using Samples = std::array<AircraftSampled, N>;
   static constexpr int kLanes = N;
+  static constexpr std::size_t kN = N;
 
   /// Lane i runs `parameters[i]`, each validated (std::invalid_argument naming the field).
   /// The lanes must share what the law branches on rather than computes: corrected mode
@@ -106,7 +115,7 @@ class BatchStepper {
   /// lane or in none); std::invalid_argument naming the lane and the field otherwise.  Every
   /// value may differ (T, ε, k, K_β, K_ω, d, h, the floors, …).
   explicit BatchStepper(const std::array<Parameters, N>& parameters) : params_(parameters) {
-    for (int i = 0; i < N; ++i) {
+    for (std::size_t i = 0; i < kN; ++i) {
       const Parameters& p = params_[i];
       p.validate();
       if (p.mode != Mode::kCorrected)
@@ -126,13 +135,13 @@ class BatchStepper {
     heading_ = HeadingFilter<Scalar>(params_[0].heading_reference, yaw_washout_, c_.h);
   }
 
-  [[nodiscard]] const Parameters& parameters(int lane) const { return params_[lane]; }
-  [[nodiscard]] bool initialized(int lane) const { return initialized_[lane]; }
+  [[nodiscard]] const Parameters& parameters(std::size_t lane) const { return params_[lane]; }
+  [[nodiscard]] bool initialized(std::size_t lane) const { return initialized_[lane]; }
   /// Lane `lane`'s Stepper::state and Stepper::output.
-  [[nodiscard]] CabStated state(int lane) const {
+  [[nodiscard]] CabStated state(std::size_t lane) const {
     return detail::get_lane<N, CabStated>(shown().cab, lane);
   }
-  [[nodiscard]] StepOutputd output(int lane) const {
+  [[nodiscard]] StepOutputd output(std::size_t lane) const {
     return detail::get_lane<N, StepOutputd>(shown(), lane);
   }
 
@@ -153,7 +162,7 @@ class BatchStepper {
     ok = ok && finite;
     detail::select_into(ok, out, shown());
     heading_ = where(ok, heading, heading_);
-    for (int i = 0; i < N; ++i) initialized_[i] = initialized_[i] || ok[i];
+    for (std::size_t i = 0; i < kN; ++i) initialized_[i] = initialized_[i] || ok[i];
     return status;
   }
 
@@ -161,8 +170,10 @@ class BatchStepper {
   /// h: per lane the Status the scalar stepper returns, a refused lane unchanged.  The
   /// others are left as they are (kOk).
   [[nodiscard]] std::array<Status, N> step(const Samples& s, const Mask& which) {
-#ifdef WASHOUT_BATCH_AVX2
+#ifdef WASHOUT_BATCH_AVX512
     if (N == 8 && detail::has_avx512f()) return step_avx512(s, which);
+#endif
+#ifdef WASHOUT_BATCH_AVX2
     if (detail::has_avx2()) return step_avx2(s, which);
 #endif
     return step_here(s, which);
@@ -172,13 +183,13 @@ class BatchStepper {
   /// pipelines, one per lane (BatchLane), step their laws together this way.
   void step_ahead(const Samples& s, const Mask& which) {
     const std::array<Status, N> status = step(s, which);
-    for (int i = 0; i < N; ++i) {
+    for (std::size_t i = 0; i < kN; ++i) {
       if (which[i]) ahead_[i] = Ahead{true, status[i], s[i]};
     }
   }
   /// The Status of lane `lane`'s step on sample s: the one step_ahead made, if it made one
   /// on this sample that was not yet taken; otherwise the lane steps alone now.
-  [[nodiscard]] Status take(int lane, const AircraftSampled& s) {
+  [[nodiscard]] Status take(std::size_t lane, const AircraftSampled& s) {
     Ahead& a = ahead_[lane];
     if (a.pending && std::memcmp(&a.sample, &s, sizeof s) == 0) {
       a.pending = false;
@@ -193,7 +204,7 @@ class BatchStepper {
   }
 
   /// Stepper::continue_from for one lane.
-  void continue_from(int lane, const Vector3d& position, const Vector3d& velocity,
+  void continue_from(std::size_t lane, const Vector3d& position, const Vector3d& velocity,
                      const GimbalAnglesd& attitude) {
     CabStated cab = state(lane);
     cab.position = position;
@@ -216,9 +227,11 @@ class BatchStepper {
                                                                           const Mask& which) {
     return step_here(s, which);
   }
-  // Eight lanes in one AVX-512 register.
-  __attribute__((target("avx512f"), flatten)) std::array<Status, N> step_avx512(
-      const Samples& s, const Mask& which) {
+#endif
+#ifdef WASHOUT_BATCH_AVX512
+  // Eight lanes in one AVX-512 register, without FMA (as above: the same arithmetic).
+  __attribute__((target("avx512f"), optimize("fp-contract=off"), flatten))
+  std::array<Status, N> step_avx512(const Samples& s, const Mask& which) {
     return step_here(s, which);
   }
 #endif
@@ -227,7 +240,7 @@ class BatchStepper {
     const AircraftSample<Scalar> raw = gather(s);
     std::array<Status, N> status{};
     Mask ready = which;
-    for (int i = 0; i < N; ++i) ready.set(i, which[i] && initialized_[i]);
+    for (std::size_t i = 0; i < kN; ++i) ready.set(i, which[i] && initialized_[i]);
     mark(which && !ready, Status::kNotInitialized, status);
     Mask ok = ready && detail::all_finite(raw);
     mark(ready && !ok, Status::kNonFiniteSample, status);
@@ -251,7 +264,7 @@ class BatchStepper {
     return status;
   }
 
-  static std::string lane_name(int i) { return "batch lane " + std::to_string(i); }
+  static std::string lane_name(std::size_t i) { return "batch lane " + std::to_string(i); }
   static std::array<std::pair<const char*, double>, 7> optional_terms(const Parameters& p) {
     return {{{"tilt_gain_fraction", p.tilt_gain_fraction},
              {"tilt_rate_max", p.tilt_rate_max},
@@ -263,11 +276,11 @@ class BatchStepper {
   }
   static AircraftSample<Scalar> gather(const Samples& s) {
     AircraftSample<Scalar> raw;
-    for (int i = 0; i < N; ++i) detail::set_lane<N>(raw, i, s[i]);
+    for (std::size_t i = 0; i < kN; ++i) detail::set_lane<N>(raw, i, s[i]);
     return raw;
   }
   static void mark(const Mask& m, Status st, std::array<Status, N>& status) {
-    for (int i = 0; i < N; ++i) {
+    for (std::size_t i = 0; i < kN; ++i) {
       if (m[i]) status[i] = st;
     }
   }
@@ -305,7 +318,7 @@ class BatchLane {
   using Sample = AircraftSampled;
   using Output = StepOutputd;
 
-  BatchLane(BatchStepper<N>& batch, int lane) : batch_(&batch), lane_(lane) {}
+  BatchLane(BatchStepper<N>& batch, std::size_t lane) : batch_(&batch), lane_(lane) {}
 
   [[nodiscard]] const Parameters& parameters() const { return batch_->parameters(lane_); }
   [[nodiscard]] bool initialized() const { return batch_->initialized(lane_); }
@@ -331,7 +344,7 @@ class BatchLane {
 
  private:
   BatchStepper<N>* batch_;
-  int lane_;
+  std::size_t lane_;
 };
 
 }  // namespace washout

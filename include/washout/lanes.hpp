@@ -56,9 +56,10 @@ struct LaneMask {
   friend LaneMask operator&&(const LaneMask& a, const LaneMask& b) { return {a.bits & b.bits}; }
   friend LaneMask operator||(const LaneMask& a, const LaneMask& b) { return {a.bits | b.bits}; }
   friend LaneMask operator!(const LaneMask& a) { return {~a.bits}; }
-  [[nodiscard]] bool operator[](int i) const { return bits[i] != 0; }
-  void set(int i, bool on) { bits[i] = on ? ~std::uint64_t{0} : 0; }
+  [[nodiscard]] bool operator[](std::size_t i) const { return bits[i] != 0; }
+  void set(std::size_t i, bool on) { bits[i] = on ? ~std::uint64_t{0} : 0; }
   [[nodiscard]] static LaneMask none() { return {Bits{}}; }
+  [[nodiscard]] static LaneMask all() { return {~Bits{}}; }
 };
 
 /// N doubles, one per independent filter.
@@ -75,13 +76,13 @@ struct Lanes {
   Lanes() = default;
   /// Every lane x: a literal or a constant of the law.
   Lanes(double x) : v(Double{} + x) {}  // NOLINT(google-explicit-constructor)
-  [[nodiscard]] static Lanes of(Double x) {
+  [[nodiscard]] static Lanes of(const Double& x) {
     Lanes r;
     r.v = x;
     return r;
   }
-  [[nodiscard]] double operator[](int i) const { return v[i]; }
-  void set(int i, double x) { v[i] = x; }
+  [[nodiscard]] double operator[](std::size_t i) const { return v[i]; }
+  void set(std::size_t i, double x) { v[i] = x; }
 
   friend Lanes operator+(const Lanes& a, const Lanes& b) { return of(a.v + b.v); }
   friend Lanes operator-(const Lanes& a, const Lanes& b) { return of(a.v - b.v); }
@@ -153,7 +154,7 @@ template <class T>
 [[nodiscard]] inline bool all_lanes(bool c) { return c; }
 template <int N>
 [[nodiscard]] bool all_lanes(const LaneMask<N>& m) {
-  for (int i = 0; i < N; ++i) {
+  for (std::size_t i = 0; i < std::size_t{N}; ++i) {
     if (!m[i]) return false;
   }
   return true;
@@ -162,7 +163,7 @@ template <int N>
 [[nodiscard]] inline bool any_lane(bool c) { return c; }
 template <int N>
 [[nodiscard]] bool any_lane(const LaneMask<N>& m) {
-  for (int i = 0; i < N; ++i) {
+  for (std::size_t i = 0; i < std::size_t{N}; ++i) {
     if (m[i]) return true;
   }
   return false;
@@ -236,4 +237,12 @@ struct NumTraits<washout::Lanes<N>> : GenericNumTraits<double> {
   static Real highest() { return Real(NumTraits<double>::highest()); }
   static Real lowest() { return Real(NumTraits<double>::lowest()); }
 };
+namespace internal {
+// A fixed-size matrix of Lanes is not over-aligned for Eigen's packets (it uses none for a
+// custom scalar): its array keeps the alignment of Lanes itself, which clang requires.
+template <int N, int Size>
+struct compute_default_alignment<washout::Lanes<N>, Size> {
+  enum { value = 0 };
+};
+}  // namespace internal
 }  // namespace Eigen

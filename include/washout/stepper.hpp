@@ -147,7 +147,7 @@ template <class Scalar, int kScalars, class T>
     // Four sums side by side: Eigen adds a custom scalar's terms one after the other, a
     // chain of kScalars dependent additions.
     std::array<Scalar, 4> sum{Scalar(0), Scalar(0), Scalar(0), Scalar(0)};
-    for (int j = 0; j < kScalars; ++j) sum[j % 4] += Scalar(0) * all[j];
+    for (int j = 0; j < kScalars; ++j) sum[static_cast<std::size_t>(j % 4)] += Scalar(0) * all[j];
     return (sum[0] + sum[1]) + (sum[2] + sum[3]) == Scalar(0);
   } else {
     return (Scalar(0) * all).sum() == Scalar(0);

@@ -6,6 +6,7 @@
 //   washout report [--out DIR] [--data DIR] [--limit FT] [--no-figures] [--only PRESET]
 //   washout compare [--out DIR] [--data DIR] [--limit FT] [--no-figures]
 //   washout sweep INPUT.csv... -o SUMMARY.csv [--preset NAME] --vary NAME=VALUES... [--threads N]
+//                 [--lanes N]
 //   washout tune INPUT.csv... --machine NAME|FILE --preset NAME -o PRESET.json [--hold-out F...]
 //   washout omct --machine NAME|FILE [--preset NAME] [parameter options] [--out DIR]
 //   washout score INPUT.csv COMMANDS.csv --machine NAME|FILE [--summary FILE.json]
@@ -970,7 +971,8 @@ void set_parameter(Parameters& p, const std::string& name, double v) {
 }
 
 int cmd_sweep(const std::vector<std::string>& inputs, const std::string& output,
-              const ParameterOptions& po, const std::vector<std::string>& vary, unsigned threads) {
+              const ParameterOptions& po, const std::vector<std::string>& vary, unsigned threads,
+              int lanes) {
   const std::optional<washout::Machine> machine = load_machine(po.machine);
   std::vector<Axis> axes;
   for (const std::string& v : vary) axes.push_back(parse_axis(v));
@@ -1010,11 +1012,12 @@ int cmd_sweep(const std::vector<std::string>& inputs, const std::string& output,
   const auto start = std::chrono::steady_clock::now();
   if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
   const std::vector<washout::replay::ReplayOutcome> results =
-      washout::replay::replay_many(replays, machine, threads);
+      washout::replay::replay_many(replays, machine, threads, lanes);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::fprintf(stderr, "%zu parameter sets x %zu trajectories on %u threads in %.3f s\n", sets,
-               trajectories.size(), threads, seconds);
+  std::fprintf(stderr, "%zu parameter sets x %zu trajectories on %u threads, %d lanes, in %.3f s\n",
+               sets, trajectories.size(), threads,
+               lanes == 0 ? washout::fastest_batch_width() : lanes, seconds);
   washout::io::AtomicFile out(output);
   std::ostream& os = out.stream();
   os << "set,trajectory,T,eps,k,K_beta,K_omega,beta_max_sq,d_x,d_y,d_z,peak_x,peak_y,peak_z,"
@@ -1357,6 +1360,11 @@ int main(int argc, char** argv) {
                     "NAME=V1,V2,... or NAME=LO:HI:N (log-spaced); NAME one of T, eps, k, "
                     "k-beta, k-omega, beta-max-sq, d_x, d_y, d_z; repeat for a grid");
   sweep->add_option("--threads", threads, "worker threads (default: all cores)");
+  int sweep_lanes = 0;
+  sweep->add_option("--lanes", sweep_lanes,
+                    "filters stepped together: 2, 4 or 8, or 1 for one replay at a time "
+                    "(default: the processor's fastest, 8 with AVX-512, 4 with AVX2, else 2)")
+      ->check(CLI::IsMember({0, 1, 2, 4, 8}));
   sweep_po.add_to(*sweep);
 
   CLI::App* live = app.add_subcommand(
@@ -1417,7 +1425,8 @@ int main(int argc, char** argv) {
       return cmd_optimum(optimum_input, optimum_output, optimum_format, optimum_h, optimum_machine,
                          optimum_summary, optimum_options);
     if (convert->parsed()) return cmd_convert(convert_in, convert_out, convert_format);
-    if (sweep->parsed()) return cmd_sweep(sweep_inputs, sweep_out, sweep_po, vary, threads);
+    if (sweep->parsed())
+      return cmd_sweep(sweep_inputs, sweep_out, sweep_po, vary, threads, sweep_lanes);
     if (live->parsed()) {
       if (live_po.machine.empty())
         throw CLI::RequiredError("--machine (the live bridge drives one)");

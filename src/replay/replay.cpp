@@ -502,25 +502,25 @@ Summary run(Law law, const std::function<bool(Frame&)>& next, const Parameters& 
 template <int N>
 void replay_batch(const std::vector<ReplayJob>& jobs, const std::vector<std::size_t>& lanes,
                   const std::optional<Machine>& machine, std::vector<ReplayOutcome>& out) {
-  const int used = static_cast<int>(lanes.size());
+  const std::size_t used = lanes.size();
   std::array<Parameters, N> params;
-  for (int i = 0; i < N; ++i) params[i] = jobs[lanes[std::min(i, used - 1)]].p;
+  for (std::size_t i = 0; i < params.size(); ++i) params[i] = jobs[lanes[std::min(i, used - 1)]].p;
   BatchStepper<N> batch(params);
   std::vector<std::unique_ptr<Run<BatchLane<N>>>> runs;
   std::vector<std::size_t> next(used, 0);
   std::vector<bool> live(used, true);
-  auto finish = [&](int i, const std::string& error) {
+  auto finish = [&](std::size_t i, const std::string& error) {
     live[i] = false;
     ReplayOutcome& o = out[lanes[i]];
     o.error = error;
     if (error.empty()) o.summary = runs[i]->finish();
   };
-  for (int i = 0; i < used; ++i) {
+  for (std::size_t i = 0; i < used; ++i) {
     runs.push_back(std::make_unique<Run<BatchLane<N>>>(BatchLane<N>(batch, i), params[i],
                                                         nullptr, "input", machine));
     if (jobs[lanes[i]].frames->empty()) finish(i, "");
   }
-  auto guarded = [&](int i, auto&& what) {
+  auto guarded = [&](std::size_t i, auto&& what) {
     try {
       what();
     } catch (const std::exception& e) {
@@ -530,7 +530,7 @@ void replay_batch(const std::vector<ReplayJob>& jobs, const std::vector<std::siz
   while (std::find(live.begin(), live.end(), true) != live.end()) {
     typename BatchStepper<N>::Samples samples{};
     LaneMask<N> which = LaneMask<N>::none();
-    for (int i = 0; i < used; ++i) {
+    for (std::size_t i = 0; i < used; ++i) {
       if (!live[i]) continue;
       const Frame& f = (*jobs[lanes[i]].frames)[next[i]];
       guarded(i, [&] { runs[i]->engage_if_parked(f); });
@@ -540,7 +540,7 @@ void replay_batch(const std::vector<ReplayJob>& jobs, const std::vector<std::siz
       }
     }
     batch.step_ahead(samples, which);
-    for (int i = 0; i < used; ++i) {
+    for (std::size_t i = 0; i < used; ++i) {
       if (!live[i]) continue;
       const std::vector<Frame>& frames = *jobs[lanes[i]].frames;
       guarded(i, [&] { runs[i]->frame(frames[next[i]]); });
@@ -563,13 +563,16 @@ std::string batch_key(const Parameters& p) {
 }  // namespace
 
 std::vector<ReplayOutcome> replay_many(const std::vector<ReplayJob>& jobs,
-                                       const std::optional<Machine>& machine, unsigned threads) {
-  const int width = fastest_batch_width();
+                                       const std::optional<Machine>& machine, unsigned threads,
+                                       int lanes) {
+  if (!(lanes == 0 || lanes == 1 || lanes == 2 || lanes == 4 || lanes == 8))
+    throw std::invalid_argument("replay_many: lanes must be 0, 1, 2, 4 or 8");
+  const int width = lanes == 0 ? fastest_batch_width() : lanes;
   // Work items: batches of up to `width` corrected jobs of one key, and lone listing jobs.
   std::vector<std::vector<std::size_t>> items;
   std::map<std::string, std::vector<std::size_t>> open;
   for (std::size_t j = 0; j < jobs.size(); ++j) {
-    if (jobs[j].p.mode != Mode::kCorrected) {
+    if (jobs[j].p.mode != Mode::kCorrected || width == 1) {
       items.push_back({j});
       continue;
     }
@@ -587,7 +590,7 @@ std::vector<ReplayOutcome> replay_many(const std::vector<ReplayJob>& jobs,
       const std::vector<std::size_t>& item = items[k];
       try {
         const ReplayJob& first = jobs[item[0]];
-        if (first.p.mode != Mode::kCorrected) {
+        if (item.size() == 1 && (first.p.mode != Mode::kCorrected || width == 1)) {
           out[item[0]].summary = replay(*first.frames, first.p, nullptr, machine);
         } else if (width == 8) {
           replay_batch<8>(jobs, item, machine, out);

@@ -337,12 +337,14 @@ struct ReplayOutcome {
 /// Many replays without rows (sweeps, tuning): each the summary replay(*job.frames, job.p,
 /// nullptr, machine) gives, to rounding (batch.hpp: each lane's dot products are summed in
 /// another order).  Corrected-mode jobs whose laws share their terms (BatchStepper) step
-/// together, 8 lanes where the processor has AVX-512, 4 with AVX2, else 2; each still has its
-/// own pipeline, limit stage and referee.  The rest (listing mode) run one at a time.  The
-/// batches and lone jobs share `threads` threads (0: one per core).
+/// together, `lanes` at a time (2, 4 or 8; 0: fastest_batch_width(), 8 where the processor
+/// has AVX-512, 4 with AVX2, else 2); each still has its own pipeline, limit stage and
+/// referee.  The rest (listing mode), and every job for lanes = 1, run one at a time.  The
+/// batches and lone jobs share `threads` threads (0: one per core).  Every lane's arithmetic
+/// is the same whatever the width, so the results do not depend on the processor.
 [[nodiscard]] std::vector<ReplayOutcome> replay_many(const std::vector<ReplayJob>& jobs,
                                                      const std::optional<Machine>& machine,
-                                                     unsigned threads = 0);
+                                                     unsigned threads = 0, int lanes = 0);
 
 /// The same with the classical washout; `index` supplies the weights and d of the
 /// report's index S (so that S is comparable with a quasi-optimum replay).

@@ -198,8 +198,7 @@ void BM_BatchStep(benchmark::State& st) {
   params.fill(p);
   BatchStepper<N> batch(params);
   const auto& s = sample_set();
-  LaneMask<N> all = LaneMask<N>::none();
-  for (int l = 0; l < N; ++l) all.set(l, true);
+  const LaneMask<N> all = LaneMask<N>::all();
   typename BatchStepper<N>::Samples in;
   auto fill = [&](std::size_t i) {
     for (int l = 0; l < N; ++l) in[l] = s[(i + 128 * l) & 1023];
