@@ -233,6 +233,9 @@ TEST(ReplayMany, EachJobIsItsReplay) {
     listing.mode = Mode::kListing;
     jobs.push_back({&flights[1], listing});
     jobs.push_back({&broken, kStablePresets[5].parameters(0.05)});
+    Parameters invalid = kStablePresets[2].parameters(0.05);
+    invalid.T = -1.0;  // refused alone: the batch it would have joined steps on
+    jobs.insert(jobs.begin() + 1, {&flights[0], invalid});
     const std::vector<ReplayOutcome> many = replay_many(jobs, machine, 2);
     ASSERT_EQ(many.size(), jobs.size());
     for (std::size_t j = 0; j < jobs.size(); ++j) {
@@ -277,12 +280,13 @@ TEST(ReplayMany, EachJobIsItsReplay) {
       }
     }
     const std::vector<ReplayOutcome> alone = replay_many(jobs, machine, 2, 1);
-    for (std::size_t j = 0; j + 1 < jobs.size(); ++j) {
+    for (std::size_t j = 0; j < jobs.size(); ++j) {
+      EXPECT_EQ(alone[j].error, many[j].error) << "job " << j;
+      if (!alone[j].error.empty()) continue;
       const Summary one = replay(*jobs[j].frames, jobs[j].p, nullptr, machine);
       EXPECT_EQ(alone[j].summary.perceived.total, one.perceived.total) << "job " << j;
       EXPECT_EQ(alone[j].summary.S, one.S) << "job " << j;
     }
-    EXPECT_EQ(alone.back().error, many.back().error);
   }
 }
 

@@ -2,9 +2,10 @@
 /// @file batch.hpp
 /// N independent quasi-optimum filters stepped together: the stepper's corrected law
 /// (stepper.hpp, detail::step_corrected) instantiated on `Lanes<N>` (lanes.hpp), one lane per
-/// filter, each with its own parameters and samples.  Lane i gives, to the bit, what a
-/// `Stepper<double>` on lane i's parameters and samples gives (tests/batch_test.cpp); the
-/// batch is faster because the N filters' arithmetic runs in SIMD instructions that overlap
+/// filter, each with its own parameters and samples.  Lane i gives what a `Stepper<double>` on
+/// lane i's parameters and samples gives, to rounding: Eigen sums a double's dot products in
+/// another order than a custom scalar's (tests/batch_test.cpp); every width gives the same
+/// bits.  The batch is faster because the N filters' arithmetic runs in SIMD instructions
 /// (docs/performance.md), which is what tuning and sweeps need.
 ///
 /// `BatchLane` puts one lane behind the law interface a `Pipeline` runs, so that each lane
@@ -17,6 +18,7 @@
 #include <stdexcept>
 #include <string>
 #include <type_traits>
+#include <utility>
 
 #include "washout/lanes.hpp"
 #include "washout/stepper.hpp"
@@ -69,6 +71,18 @@ template <int N, class Scalars, class Packet>
 }
 #endif
 
+// The law's optional terms, each on where its parameter is positive.
+[[nodiscard]] inline std::array<std::pair<const char*, double>, 7> optional_terms(
+    const Parameters& p) {
+  return {{{"tilt_gain_fraction", p.tilt_gain_fraction},
+           {"tilt_rate_max", p.tilt_rate_max},
+           {"attitude_return_time", p.attitude_return_time},
+           {"gamma_leak_time", p.gamma_leak_time},
+           {"limits.attitude", p.limits.attitude},
+           {"limits.accel", p.limits.accel},
+           {"limits.attitude_accel", p.limits.attitude_accel}}};
+}
+
 // Lane by lane a where m holds, b elsewhere, for a struct of Lanes alone.
 template <int N, class Packet>
 void select_into(const LaneMask<N>& m, const Packet& a, Packet& b) {
@@ -94,6 +108,15 @@ void select_into(const LaneMask<N>& m, const Packet& a, Packet& b) {
   return 4;
 #endif
   return 2;
+}
+
+/// What the lanes of one batch must share (BatchStepper's constructor) as a key: parameter
+/// sets of equal keys may step together.  Empty for a set no batch runs (listing mode).
+[[nodiscard]] inline std::string batch_key(const Parameters& p) {
+  if (p.mode != Mode::kCorrected) return {};
+  std::string key(1, static_cast<char>('0' + static_cast<int>(p.heading_reference)));
+  for (const auto& term : detail::optional_terms(p)) key += term.second > 0 ? '1' : '0';
+  return key;
 }
 
 /// N quasi-optimum filters (corrected mode) stepped together.  Allocates nothing after
@@ -122,7 +145,7 @@ class BatchStepper {
         throw std::invalid_argument(lane_name(i) + ": a batch runs corrected mode only");
       if (p.heading_reference != params_[0].heading_reference)
         throw std::invalid_argument(lane_name(i) + ": heading_reference differs from lane 0's");
-      const auto terms = optional_terms(p), first = optional_terms(params_[0]);
+      const auto terms = detail::optional_terms(p), first = detail::optional_terms(params_[0]);
       for (std::size_t t = 0; t < terms.size(); ++t) {
         if ((terms[t].second > 0) != (first[t].second > 0)) {
           throw std::invalid_argument(lane_name(i) + ": " + terms[t].first +
@@ -265,15 +288,6 @@ class BatchStepper {
   }
 
   static std::string lane_name(std::size_t i) { return "batch lane " + std::to_string(i); }
-  static std::array<std::pair<const char*, double>, 7> optional_terms(const Parameters& p) {
-    return {{{"tilt_gain_fraction", p.tilt_gain_fraction},
-             {"tilt_rate_max", p.tilt_rate_max},
-             {"attitude_return_time", p.attitude_return_time},
-             {"gamma_leak_time", p.gamma_leak_time},
-             {"limits.attitude", p.limits.attitude},
-             {"limits.accel", p.limits.accel},
-             {"limits.attitude_accel", p.limits.attitude_accel}}};
-  }
   static AircraftSample<Scalar> gather(const Samples& s) {
     AircraftSample<Scalar> raw;
     for (std::size_t i = 0; i < kN; ++i) detail::set_lane<N>(raw, i, s[i]);

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <ostream>
 #include <thread>
+#include <utility>
 
 namespace washout::replay {
 
@@ -549,15 +550,13 @@ void replay_batch(const std::vector<ReplayJob>& jobs, const std::vector<std::siz
   }
 }
 
-// What a batch's lanes must share (BatchStepper's constructor): the mode, the heading
-// reference and which optional terms are on.
-std::string batch_key(const Parameters& p) {
-  std::string key = std::to_string(static_cast<int>(p.mode)) +
-                    std::to_string(static_cast<int>(p.heading_reference));
-  for (double v : {p.tilt_gain_fraction, p.tilt_rate_max, p.attitude_return_time,
-                   p.gamma_leak_time, p.limits.attitude, p.limits.accel, p.limits.attitude_accel})
-    key += v > 0 ? '1' : '0';
-  return key;
+bool valid(const Parameters& p) {
+  try {
+    p.validate();
+    return true;
+  } catch (const std::invalid_argument&) {
+    return false;
+  }
 }
 
 }  // namespace
@@ -568,39 +567,45 @@ std::vector<ReplayOutcome> replay_many(const std::vector<ReplayJob>& jobs,
   if (!(lanes == 0 || lanes == 1 || lanes == 2 || lanes == 4 || lanes == 8))
     throw std::invalid_argument("replay_many: lanes must be 0, 1, 2, 4 or 8");
   const int width = lanes == 0 ? fastest_batch_width() : lanes;
-  // Work items: batches of up to `width` corrected jobs of one key, and lone listing jobs.
-  std::vector<std::vector<std::size_t>> items;
+  // Work items: batches of up to `width` jobs of one batch_key, and lone jobs (listing
+  // mode, width 1, or parameters that do not validate: their replay throws, alone).
+  struct Item {
+    std::vector<std::size_t> jobs;
+    bool batched;
+  };
+  std::vector<Item> items;
   std::map<std::string, std::vector<std::size_t>> open;
   for (std::size_t j = 0; j < jobs.size(); ++j) {
-    if (jobs[j].p.mode != Mode::kCorrected || width == 1) {
-      items.push_back({j});
+    const std::string key = batch_key(jobs[j].p);
+    if (key.empty() || width == 1 || !valid(jobs[j].p)) {
+      items.push_back({{j}, false});
       continue;
     }
-    std::vector<std::size_t>& b = open[batch_key(jobs[j].p)];
+    std::vector<std::size_t>& b = open[key];
     b.push_back(j);
-    if (static_cast<int>(b.size()) == width) items.push_back(std::move(b)), b.clear();
+    if (static_cast<int>(b.size()) == width) items.push_back({std::exchange(b, {}), true});
   }
   for (auto& [key, b] : open) {
-    if (!b.empty()) items.push_back(std::move(b));
+    if (!b.empty()) items.push_back({std::move(b), true});
   }
   std::vector<ReplayOutcome> out(jobs.size());
   std::atomic<std::size_t> next{0};
   auto worker = [&] {
     for (std::size_t k; (k = next++) < items.size();) {
-      const std::vector<std::size_t>& item = items[k];
+      const Item& item = items[k];
       try {
-        const ReplayJob& first = jobs[item[0]];
-        if (item.size() == 1 && (first.p.mode != Mode::kCorrected || width == 1)) {
-          out[item[0]].summary = replay(*first.frames, first.p, nullptr, machine);
+        if (!item.batched) {
+          const ReplayJob& job = jobs[item.jobs[0]];
+          out[item.jobs[0]].summary = replay(*job.frames, job.p, nullptr, machine);
         } else if (width == 8) {
-          replay_batch<8>(jobs, item, machine, out);
+          replay_batch<8>(jobs, item.jobs, machine, out);
         } else if (width == 4) {
-          replay_batch<4>(jobs, item, machine, out);
+          replay_batch<4>(jobs, item.jobs, machine, out);
         } else {
-          replay_batch<2>(jobs, item, machine, out);
+          replay_batch<2>(jobs, item.jobs, machine, out);
         }
-      } catch (const std::exception& e) {  // a lone job's error, or a batch refused whole
-        for (std::size_t j : item) out[j].error = e.what();
+      } catch (const std::exception& e) {  // a lone job's error
+        for (std::size_t j : item.jobs) out[j].error = e.what();
       }
     }
   };
