@@ -71,26 +71,26 @@ struct Actuator {
   double q = 0, v = 0, cmd = 0;
 };
 
-/// The determinant of a 6×6 matrix by Gaussian elimination with partial pivoting, as
-/// Eigen's PartialPivLU computes it, with every loop's bounds known at compile time (Eigen's
-/// unblocked LU keeps them at run time and took 15 % of a hexapod's frame).  Exactly 0 when
-/// a column is zero from the diagonal down as the elimination reaches it (no pivot).
+/// The determinant of a 6×6 matrix by Gaussian elimination with partial pivoting, on its
+/// columns: since det a = det aᵀ, this is the elimination Eigen's PartialPivLU makes of aᵀ's
+/// rows, run on columns, which Eigen stores contiguously, with every loop's bounds known at
+/// compile time (Eigen's unblocked LU keeps them at run time and took 15 % of a hexapod's
+/// frame).  The hexapod's Jacobian is built transposed for it.  Exactly 0 when a row is zero
+/// from the diagonal on as the elimination reaches it (no pivot), as for a zero column.
 [[nodiscard]] inline double determinant6(Matrix6d a) {
   double det = 1.0;
   for (int k = 0; k < 6; ++k) {
     int p = k;
-    for (int i = k + 1; i < 6; ++i)
-      if (std::abs(a(i, k)) > std::abs(a(p, k))) p = i;
-    if (a(p, k) == 0.0) return 0.0;
+    for (int j = k + 1; j < 6; ++j)
+      if (std::abs(a(k, j)) > std::abs(a(k, p))) p = j;
+    if (a(k, p) == 0.0) return 0.0;
     if (p != k) {
-      a.row(p).swap(a.row(k));
+      a.col(p).swap(a.col(k));
       det = -det;
     }
     det *= a(k, k);
-    for (int i = k + 1; i < 6; ++i) {
-      const double f = a(i, k) / a(k, k);
-      for (int j = k + 1; j < 6; ++j) a(i, j) -= f * a(k, j);
-    }
+    // Whole columns: rows up to k are not read again.
+    for (int j = k + 1; j < 6; ++j) a.col(j) -= (a(k, j) / a(k, k)) * a.col(k);
   }
   return det;
 }
@@ -119,9 +119,8 @@ class LimitStage {
   LimitStage(const Machine& machine, double h)
       : m_((machine.validate(), machine)),
         h_(h),
-        neutral_determinant_(m_.kind == MachineKind::kHexapod
-                                 ? std::abs(detail::determinant6(m_.hexapod.jacobian(Pose{})))
-                                 : 0.0) {
+        neutral_determinant_(m_.kind == MachineKind::kHexapod ? neutral_determinant(m_.hexapod)
+                                                              : 0.0) {
     if (!(std::isfinite(h) && h > 0))
       throw std::invalid_argument("washout::LimitStage: h must be > 0");
     reset();
@@ -145,8 +144,10 @@ class LimitStage {
 
   /// Limits one step: `target` is the reference-point pose wanted after it.  Returns the
   /// LimitFlags that acted; the pose sent is `pose()`.
-  unsigned apply(const Pose& target) {
-    return m_.kind == MachineKind::kGantry ? apply_gantry(target) : apply_hexapod(target);
+  unsigned apply(const Pose& target) { return apply(target, AngleTrig<double>(target.attitude)); }
+  /// The same, with the sines and cosines of the target's angles already evaluated.
+  unsigned apply(const Pose& target, const AngleTrig<double>& trig) {
+    return m_.kind == MachineKind::kGantry ? apply_gantry(target) : apply_hexapod(target, trig);
   }
 
   /// The pose sent on the last step (reference point).
@@ -165,6 +166,12 @@ class LimitStage {
   }
 
  private:
+  // |det ∂L/∂q| at neutral, computed as inside_workspace computes it.
+  [[nodiscard]] static double neutral_determinant(const Hexapod& hx) {
+    Vector6d L;
+    return std::abs(detail::determinant6(hx.jacobian_transposed(Pose{}, AngleTrig<double>(), L)));
+  }
+
   // Moves actuator i toward `cmd`; returns true if it could not follow exactly.
   bool step_actuator(detail::Actuator& a, double cmd, double lo, double hi, double v_max,
                      double a_max) {
@@ -202,23 +209,34 @@ class LimitStage {
   }
 
   // Inside the static workspace: every leg within its stroke, every angle within bounds,
-  // and well away from the singular poses (kDexterity).
-  [[nodiscard]] bool inside_workspace(const Pose& p, const Vector6d& L) const {
+  // and well away from the singular poses (kDexterity).  The legs L of p on the way (NaN
+  // when p is not finite).
+  [[nodiscard]] bool inside_workspace(const Pose& p, const AngleTrig<double>& trig,
+                                      Vector6d& L) const {
     const Hexapod& hx = m_.hexapod;
+    if (!p.vector().allFinite()) {
+      L = Vector6d::Constant(NAN);
+      return false;
+    }
+    const Matrix6d J_t = hx.jacobian_transposed(p, trig, L);
     return L.allFinite() && (L.array() >= hx.leg_min).all() && (L.array() <= hx.leg_max).all() &&
            p.attitude.vector().cwiseAbs().maxCoeff() <= hx.angle_max &&
-           std::abs(detail::determinant6(hx.jacobian(p))) >= kDexterity * neutral_determinant_;
+           std::abs(detail::determinant6(J_t)) >= kDexterity * neutral_determinant_;
+  }
+  [[nodiscard]] bool inside_workspace(const Pose& p) const {
+    Vector6d L;
+    return inside_workspace(p, AngleTrig<double>(p.attitude), L);
   }
 
-  unsigned apply_hexapod(const Pose& target) {
+  unsigned apply_hexapod(const Pose& target, const AngleTrig<double>& trig) {
     const Hexapod& hx = m_.hexapod;
     unsigned flags = 0;
     // Outside the workspace, scale the pose back toward neutral, keeping its direction:
     // the largest s in [0, 1] with s·target inside the workspace (bisection; s = 0 is
     // neutral, inside).
     Pose goal = target;
-    Vector6d L_goal = target.vector().allFinite() ? hx.legs(target) : Vector6d::Constant(NAN);
-    if (!inside_workspace(target, L_goal)) {
+    Vector6d L_goal;
+    if (!inside_workspace(target, trig, L_goal)) {
       Vector6d v = target.vector().allFinite() ? target.vector() : pose_.vector();
       // First cut, along the same direction, to where no hexapod reaches (45°, four
       // strokes), so that the angles cannot wrap and the legs grow along the ray.
@@ -231,7 +249,7 @@ class LimitStage {
       for (int it = 0; it < 40; ++it) {
         const double mid = 0.5 * (lo + hi);
         const Pose p = Pose::from_vector(mid * v);
-        (inside_workspace(p, hx.legs(p)) ? lo : hi) = mid;
+        (inside_workspace(p) ? lo : hi) = mid;
       }
       goal = Pose::from_vector(lo * v);
       L_goal = hx.legs(goal);

@@ -78,32 +78,37 @@ struct Hexapod {
   double angle_max = 30.0 * M_PI / 180.0;
 
   /// Inverse kinematics, closed form: the six leg lengths of a pose (ft).
-  [[nodiscard]] Vector6d legs(const Pose& q) const {
-    const Matrix3d R = C_body_inertial(q.attitude).transpose();  // cab → machine axes
-    Vector6d L;
-    for (int i = 0; i < 6; ++i)
-      L[i] = (q.position + R * platform[index(i)] - base[index(i)]).norm();
-    return L;
+  [[nodiscard]] Vector6d legs(const Pose& q) const { return legs(q, AngleTrig<double>(q.attitude)); }
+  /// The same, with the sines and cosines of q's angles already evaluated.
+  [[nodiscard]] Vector6d legs(const Pose& q, const AngleTrig<double>& trig) const {
+    Arms arms;
+    return legs(q, trig, arms);
   }
-
   /// ∂L/∂q, 6×6, with q = (r, λ): row i is (n_iᵀ, −n_iᵀ Cᵀ [p_i]× F(λ)), n_i the unit
   /// vector along leg i; from ṙ_joint = ṙ + Cᵀ(ω × p_i) and ω = F λ̇ (Report eq. 2.7).
   /// With R = Cᵀ and w_i = R p_i (the joint's arm in machine axes), R [p_i]× = [w_i]× R
   /// and −n_iᵀ [w_i]× = (w_i × n_i)ᵀ, so the angular part is (w_i × n_i)ᵀ (R F): one 3×3
   /// product a pose, not three a leg.
   [[nodiscard]] Matrix6d jacobian(const Pose& q) const {
-    const AngleTrig<double> trig(q.attitude);
-    const Matrix3d R = C_body_inertial(trig).transpose();
-    const Matrix3d RF = R * F_rates(trig);  // λ̇ ↦ ω in machine axes
-    Matrix6d J;
-    for (int i = 0; i < 6; ++i) {
-      const Vector3d w = R * platform[index(i)];
-      const Vector3d leg = q.position + w - base[index(i)];
-      const Vector3d n = leg / leg.norm();
-      J.block<1, 3>(i, 0) = n.transpose();
-      J.block<1, 3>(i, 3) = w.cross(n).transpose() * RF;
-    }
-    return J;
+    Vector6d L;
+    return jacobian_transposed(q, AngleTrig<double>(q.attitude), L).transpose();
+  }
+  /// (∂L/∂q)ᵀ, column i leg i's row, and the legs L on the way (the same bits as
+  /// `legs(q)`): what the limit stage needs of a pose, from one evaluation of its trig.
+  [[nodiscard]] Matrix6d jacobian_transposed(const Pose& q, const AngleTrig<double>& trig,
+                                             Vector6d& L) const {
+    Arms a;
+    L = legs(q, trig, a);
+    const Rows6x3 n = L.cwiseInverse().asDiagonal() * a.leg;  // unit vectors along the legs
+    Rows6x3 m;                                                // w_i × n_i
+    m.col(0) = a.w.col(1).cwiseProduct(n.col(2)) - a.w.col(2).cwiseProduct(n.col(1));
+    m.col(1) = a.w.col(2).cwiseProduct(n.col(0)) - a.w.col(0).cwiseProduct(n.col(2));
+    m.col(2) = a.w.col(0).cwiseProduct(n.col(1)) - a.w.col(1).cwiseProduct(n.col(0));
+    const Matrix3d RF = C_body_inertial(trig).transpose() * F_rates(trig);
+    Matrix6d J_t;
+    J_t.topRows<3>() = n.transpose();
+    J_t.bottomRows<3>().noalias() = (m * RF).transpose();
+    return J_t;
   }
 
   /// Forward kinematics by Newton's method from `guess` (normally the previous pose):
@@ -145,6 +150,23 @@ struct Hexapod {
     if (q.allFinite()) out = Pose::from_vector(q);
     return q.allFinite() && (legs(out) - L).cwiseAbs().maxCoeff() <= tolerance;
   }
+  // The legs, with each joint's arm w_i = R p_i and leg vector r + w_i − b_i (machine axes)
+  // as the rows of 6×3 matrices: the six legs side by side, a column a vector of registers.
+  using Rows6x3 = Eigen::Matrix<double, 6, 3>;
+  struct Arms {
+    Rows6x3 w, leg;
+  };
+  [[nodiscard]] Vector6d legs(const Pose& q, const AngleTrig<double>& trig, Arms& a) const {
+    const Matrix3d R = C_body_inertial(trig).transpose();  // cab → machine axes
+    a.w.noalias() = rows(platform) * R.transpose();
+    a.leg = (a.w - rows(base)).rowwise() + q.position.transpose();
+    return a.leg.rowwise().squaredNorm().cwiseSqrt();
+  }
+  // Six 3-vectors as the rows of a 6×3 matrix (std::array holds them contiguously).
+  [[nodiscard]] static Rows6x3 rows(const std::array<Vector3d, 6>& v) {
+    static_assert(sizeof(v) == 18 * sizeof(double), "six 3-vectors, contiguous");
+    return Eigen::Map<const Eigen::Matrix<double, 3, 6>>(v[0].data()).transpose();
+  }
   static std::size_t index(int i) { return static_cast<std::size_t>(i); }
   static std::array<Vector3d, 6> zeros() {
     std::array<Vector3d, 6> z;
@@ -174,10 +196,17 @@ struct Machine {
   /// The pose of the reference point for a pose of the pilot's head.  Both are
   /// displacements from neutral, so r_head = r_ref + (C(λ)ᵀ − I)·head_offset.
   [[nodiscard]] Pose reference_from_head(const Pose& head) const {
-    return {head.position - lever_arm(head.attitude), head.attitude};
+    return reference_from_head(head, AngleTrig<double>(head.attitude));
+  }
+  /// The same, with the sines and cosines of the pose's angles already evaluated.
+  [[nodiscard]] Pose reference_from_head(const Pose& head, const AngleTrig<double>& trig) const {
+    return {head.position - lever_arm(trig), head.attitude};
   }
   [[nodiscard]] Pose head_from_reference(const Pose& ref) const {
-    return {ref.position + lever_arm(ref.attitude), ref.attitude};
+    return head_from_reference(ref, AngleTrig<double>(ref.attitude));
+  }
+  [[nodiscard]] Pose head_from_reference(const Pose& ref, const AngleTrig<double>& trig) const {
+    return {ref.position + lever_arm(trig), ref.attitude};
   }
 
   void validate() const {
@@ -224,8 +253,9 @@ struct Machine {
  private:
   // How far the head is carried by turning the cab from neutral to λ about the
   // reference point: (C(λ)ᵀ − I)·head_offset, machine axes.
-  [[nodiscard]] Vector3d lever_arm(const GimbalAngles<double>& attitude) const {
-    return C_body_inertial(attitude).transpose() * head_offset - head_offset;
+  [[nodiscard]] Vector3d lever_arm(const AngleTrig<double>& trig) const {
+    if (head_offset.isZero(0.0)) return Vector3d::Zero();  // cues at the reference point
+    return C_body_inertial(trig).transpose() * head_offset - head_offset;
   }
   [[noreturn]] void fail(const std::string& field, const std::string& what) const {
     throw std::invalid_argument("washout::Machine '" + name + "': " + field + " " + what);

@@ -97,6 +97,7 @@ class Pipeline {
     const Status st = law_.initialize(first);
     if (st != Status::kOk) return st;
     cmd_ = Command{};
+    trig_head_ = AngleTrig<double>();
     if (limits_) {
       limits_->reset();
       cmd_.actuators = limits_->actuators();
@@ -104,6 +105,7 @@ class Pipeline {
     } else {
       // Unlimited: the law's initial state is the command (the report's semantics).
       cmd_.head = law_pose();
+      trig_head_ = AngleTrig<double>(cmd_.head.attitude);
       cmd_.reference = cmd_.head;
       cmd_.state = MachineState::kRunning;
     }
@@ -214,13 +216,21 @@ class Pipeline {
     cmd_.law = law_pose();
     const Pose want = target();
     const Pose now = cmd_.head;
+    const AngleTrig<double> trig_now = trig_head_;
+    // The sines and cosines of the pose wanted serve the lever arm, the limit stage and,
+    // passed through, the next step's sensed motion.
+    trig_head_ = AngleTrig<double>(want.attitude);
     unsigned flags = 0;
     if (limits_) {
       const Machine& m = limits_->machine();
-      flags = limits_->apply(m.reference_from_head(want));
+      flags = limits_->apply(m.reference_from_head(want, trig_head_), trig_head_);
       cmd_.reference = limits_->pose();
-      // Passed through: the head is the pose wanted, to the bit.
-      cmd_.head = flags == 0 ? want : m.head_from_reference(cmd_.reference);
+      if (flags == 0) {
+        cmd_.head = want;  // passed through: the head is the pose wanted, to the bit
+      } else {
+        trig_head_ = AngleTrig<double>(cmd_.reference.attitude);
+        cmd_.head = m.head_from_reference(cmd_.reference, trig_head_);
+      }
       cmd_.actuators = limits_->actuators();
     } else {
       cmd_.head = want;
@@ -232,9 +242,8 @@ class Pipeline {
     cmd_.velocity = v_next;
     cmd_.accel = (v_next - v_prev) / ((h_previous_ + h) / 2);  // /h on a uniform grid
     cmd_.gimbal_rates = (cmd_.head.attitude.vector() - now.attitude.vector()) / h;
-    const AngleTrig<double> trig(now.attitude);
-    cmd_.cab_sensed = sense(C_body_inertial(trig), cmd_.accel,
-                            Vector3d(F_rates(trig) * cmd_.gimbal_rates), law_.parameters().g);
+    cmd_.cab_sensed = sense(C_body_inertial(trig_now), cmd_.accel,
+                            Vector3d(F_rates(trig_now) * cmd_.gimbal_rates), law_.parameters().g);
     previous_ = now;
     h_previous_ = h;
     if (flags != 0 && cmd_.state == MachineState::kRunning) {
@@ -251,6 +260,7 @@ class Pipeline {
   Law law_;
   std::optional<LimitStage> limits_;
   Command cmd_{};
+  AngleTrig<double> trig_head_;  ///< the sines and cosines of cmd_.head's angles
   Pose previous_;            ///< the head pose sent one step before cmd_.head
   double h_previous_ = 0.0;  ///< the length of the step from previous_ to cmd_.head
   Pose held_;                ///< the pose a freeze holds or a park fades from

@@ -5,6 +5,7 @@
 //   BM_Pipeline/M          mean time per frame of JSBSim's holding pattern (79 200
 //                          frames at 120 Hz, every heading), M: 0 report-gantry,
 //                          1 hexapod-generic
+//   BM_PipelineLaw         the law alone on the same frames (its share of BM_Pipeline)
 //   BM_PipelineFrames/M    10⁶ frames of the same flight, each timed on its own:
 //                          counters p50, p99, p99.99 and max (ns, including one clock read)
 //   BM_PipelineDecay/M     10⁶ frames of level flight at rest after a manoeuvre: the
@@ -70,6 +71,25 @@ void BM_Pipeline(benchmark::State& st) {
   st.SetLabel(p.machine()->name + ", JSBSim holding, 120 Hz");
 }
 BENCHMARK(BM_Pipeline)->Arg(0)->Arg(1);
+
+// The law alone (the quasi-optimum step with its yaw washout) on the same frames: what
+// of BM_Pipeline's frame is the law's, the rest being the fades, the machine's limit
+// stage and the sent motion's differences.
+void BM_PipelineLaw(benchmark::State& st) {
+  const auto& frames = holding();
+  Stepperd law(find_preset("landing-case2-stable")->parameters(1.0 / 120));
+  (void)law.initialize(frames[0].sample);
+  std::size_t i = 1;
+  for (auto _ : st) {
+    if (i == frames.size()) {
+      (void)law.initialize(frames[0].sample);
+      i = 1;
+    }
+    benchmark::DoNotOptimize(law.step(frames[i++].sample));
+  }
+  st.SetLabel("the law alone, JSBSim holding, 120 Hz");
+}
+BENCHMARK(BM_PipelineLaw);
 
 // Quantiles of n per-frame times, in ns, as counters.
 void report_quantiles(benchmark::State& st, std::vector<double>& ns) {
