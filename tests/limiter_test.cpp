@@ -68,6 +68,48 @@ TEST(Limiter, AdmissibleSetIsWhatBrakingCanStop) {
   EXPECT_GT(checked, 1000);
 }
 
+// The shortcut that spares most steps the interval's square roots accepts a step only
+// where the interval does, so the stage sends the same bits with it as without: random
+// states of three machines' axes and legs (inside, on and beyond the travel, at and beyond
+// the velocity limit), each with steps at the interval's ends to within 1e-16 … 1e-3 of
+// them, on both sides, and random ones; distances to the stop from 1e-300 to 10 ft.
+TEST(Limiter, ClearlyAdmissibleIsInsideTheInterval) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  struct Axis {
+    double lo, hi, v_max, a_max, h;
+  };
+  const Axis axes[] = {{-10, 10, 10, 16, 0.05}, {-0.52, 0.52, 0.7, 2.0, 1.0 / 120},
+                       {6.05, 9.55, 2, 20, 1.0 / 60}};
+  long accepted = 0, near_end_accepted = 0, tried = 0;
+  for (const Axis& x : axes) {
+    for (int n = 0; n < 20000; ++n) {
+      const double span = x.hi - x.lo;
+      double q = x.lo + span * (0.5 + 0.6 * U(rng));  // some beyond the travel
+      if (n % 7 == 0) q = (U(rng) > 0 ? x.hi : x.lo) - std::copysign(std::pow(10.0, -300 * std::abs(U(rng))), U(rng));
+      const double v = 1.1 * x.v_max * U(rng);
+      const detail::VelocityInterval w =
+          detail::admissible_velocity(q, v, x.lo, x.hi, x.v_max, x.a_max, x.h);
+      std::vector<double> us{x.v_max * 1.2 * U(rng), 0.0, v};
+      for (double end : {w.lo, w.hi})
+        for (double e : {1e-16, 1e-12, 1e-9, 1e-6, 1e-3})
+          for (double side : {-1.0, 1.0}) us.push_back(end * (1 + side * e) + side * e * 1e-300);
+      for (double u : us) {
+        ++tried;
+        if (!detail::clearly_admissible(q, v, u, x.lo, x.hi, x.v_max, x.a_max, x.h)) continue;
+        ++accepted;
+        ASSERT_TRUE(u >= w.lo && u <= w.hi)
+            << "q " << q << " v " << v << " u " << u << " interval " << w.lo << " " << w.hi;
+        if (std::abs(u - w.hi) <= 1e-6 * std::abs(w.hi) || std::abs(u - w.lo) <= 1e-6 * std::abs(w.lo))
+          ++near_end_accepted;
+      }
+    }
+  }
+  // Not vacuous: it decides most of the steps it is asked about, even close to the ends.
+  EXPECT_GT(accepted, tried / 4);
+  EXPECT_GT(near_end_accepted, 1000);
+}
+
 // The stage's determinant is Eigen's (PartialPivLU), on random matrices, on singular
 // ones (a repeated row, a zero column) and on the hexapod's Jacobians.
 TEST(Limiter, DeterminantIsEigens) {

@@ -51,6 +51,23 @@ struct VelocityInterval {
   return {std::max({u_lo, -v_max, v - h * a_max}), std::min({u_hi, v_max, v + h * a_max})};
 }
 
+/// Whether the first difference u is admissible with room to spare, decided without the
+/// interval's square roots and divisions: the same bounds on |u| and |u − v|, and Φ₊ (or
+/// Φ₋) itself, h|u| + u²/(2a_max), at most (1 − 10⁻⁹) of the distance to the stop.  True only
+/// where u lies inside `admissible_velocity`'s interval as computed: the margin is some 10⁶
+/// times the rounding of either, and the distances below kShortest, where it would not be,
+/// are left to the interval.  False says nothing: ask the interval.
+[[nodiscard]] inline bool clearly_admissible(double q, double v, double u, double lo, double hi,
+                                             double v_max, double a_max, double h) {
+  constexpr double kRoom = 1.0 - 1e-9, kShortest = 1e-200;
+  if (!(u >= -v_max && u <= v_max && u >= v - h * a_max && u <= v + h * a_max)) return false;
+  const double c_hi = hi - q, c_lo = q - lo;
+  const double reach = std::abs(u) * (h + std::abs(u) / (2 * a_max));  // Φ₊ − q for u > 0
+  if (u > 0) return c_lo >= 0 && c_hi >= kShortest && reach <= kRoom * c_hi;
+  if (u < 0) return c_hi >= 0 && c_lo >= kShortest && reach <= kRoom * c_lo;
+  return c_hi >= 0 && c_lo >= 0;  // u = 0: exactly the interval's condition
+}
+
 /// The first difference that follows a command moving from `cmd_prev` to `cmd_next`.
 [[nodiscard]] inline double following_velocity(double q, double cmd_prev, double cmd_next,
                                                double a_max, double h) {
@@ -175,15 +192,19 @@ class LimitStage {
   // Moves actuator i toward `cmd`; returns true if it could not follow exactly.
   bool step_actuator(detail::Actuator& a, double cmd, double lo, double hi, double v_max,
                      double a_max) {
+    const double u_cmd = (cmd - a.q) / h_;
+    if (detail::clearly_admissible(a.q, a.v, u_cmd, lo, hi, v_max, a_max, h_)) {
+      pass(a, cmd);  // most steps: the interval's square roots not needed
+      return false;
+    }
     const detail::VelocityInterval w =
         detail::admissible_velocity(a.q, a.v, lo, hi, v_max, a_max, h_);
-    const double u_cmd = (cmd - a.q) / h_;
-    bool limited = true;
-    double q1;
     if (u_cmd >= w.lo && u_cmd <= w.hi) {  // false for NaN
-      q1 = cmd;
-      limited = false;
-    } else if (w.lo <= w.hi) {
+      pass(a, cmd);
+      return false;
+    }
+    double q1;
+    if (w.lo <= w.hi) {
       q1 =
           a.q + h_ * std::clamp(detail::following_velocity(a.q, a.cmd, cmd, a_max, h_), w.lo, w.hi);
     } else {  // only by rounding at the boundary of the safe set
@@ -192,7 +213,13 @@ class LimitStage {
     a.v = (q1 - a.q) / h_;
     a.q = q1;
     a.cmd = std::isfinite(cmd) ? cmd : q1;
-    return limited;
+    return true;
+  }
+  // The command's step taken as it is.
+  void pass(detail::Actuator& a, double cmd) const {
+    a.v = (cmd - a.q) / h_;
+    a.q = cmd;
+    a.cmd = cmd;
   }
 
   unsigned apply_gantry(const Pose& target) {
