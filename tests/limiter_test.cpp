@@ -79,14 +79,16 @@ TEST(Limiter, ClearlyAdmissibleIsInsideTheInterval) {
   struct Axis {
     double lo, hi, v_max, a_max, h;
   };
-  const Axis axes[] = {{-10, 10, 10, 16, 0.05}, {-0.52, 0.52, 0.7, 2.0, 1.0 / 120},
-                       {6.05, 9.55, 2, 20, 1.0 / 60}};
+  const Axis axes[] = {
+      {-10, 10, 10, 16, 0.05}, {-0.52, 0.52, 0.7, 2.0, 1.0 / 120}, {6.05, 9.55, 2, 20, 1.0 / 60}};
   long accepted = 0, near_end_accepted = 0, tried = 0;
   for (const Axis& x : axes) {
     for (int n = 0; n < 20000; ++n) {
       const double span = x.hi - x.lo;
       double q = x.lo + span * (0.5 + 0.6 * U(rng));  // some beyond the travel
-      if (n % 7 == 0) q = (U(rng) > 0 ? x.hi : x.lo) - std::copysign(std::pow(10.0, -300 * std::abs(U(rng))), U(rng));
+      if (n % 7 == 0)
+        q = (U(rng) > 0 ? x.hi : x.lo) -
+            std::copysign(std::pow(10.0, -300 * std::abs(U(rng))), U(rng));
       const double v = 1.1 * x.v_max * U(rng);
       const detail::VelocityInterval w =
           detail::admissible_velocity(q, v, x.lo, x.hi, x.v_max, x.a_max, x.h);
@@ -100,7 +102,8 @@ TEST(Limiter, ClearlyAdmissibleIsInsideTheInterval) {
         ++accepted;
         ASSERT_TRUE(u >= w.lo && u <= w.hi)
             << "q " << q << " v " << v << " u " << u << " interval " << w.lo << " " << w.hi;
-        if (std::abs(u - w.hi) <= 1e-6 * std::abs(w.hi) || std::abs(u - w.lo) <= 1e-6 * std::abs(w.lo))
+        if (std::abs(u - w.hi) <= 1e-6 * std::abs(w.hi) ||
+            std::abs(u - w.lo) <= 1e-6 * std::abs(w.lo))
           ++near_end_accepted;
       }
     }

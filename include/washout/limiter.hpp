@@ -55,16 +55,18 @@ struct VelocityInterval {
 /// interval's square roots and divisions: the same bounds on |u| and |u − v|, and Φ₊ (or
 /// Φ₋) itself, h|u| + u²/(2a_max), at most (1 − 10⁻⁹) of the distance to the stop.  True only
 /// where u lies inside `admissible_velocity`'s interval as computed: the margin is some 10⁶
-/// times the rounding of either, and the distances below kShortest, where it would not be,
-/// are left to the interval.  False says nothing: ask the interval.
+/// times the rounding of either, and distances outside [10⁻²⁰⁰, 10²⁰⁰] ft or beyond 10³⁰⁰·a_max,
+/// where underflow or the interval's own overflow could make that untrue, are left to the
+/// interval.  False says nothing: ask the interval.
 [[nodiscard]] inline bool clearly_admissible(double q, double v, double u, double lo, double hi,
                                              double v_max, double a_max, double h) {
-  constexpr double kRoom = 1.0 - 1e-9, kShortest = 1e-200;
+  constexpr double kRoom = 1.0 - 1e-9;
+  const auto usable = [&](double c) { return c >= 1e-200 && c <= 1e200 && c <= 1e300 * a_max; };
   if (!(u >= -v_max && u <= v_max && u >= v - h * a_max && u <= v + h * a_max)) return false;
   const double c_hi = hi - q, c_lo = q - lo;
   const double reach = std::abs(u) * (h + std::abs(u) / (2 * a_max));  // Φ₊ − q for u > 0
-  if (u > 0) return c_lo >= 0 && c_hi >= kShortest && reach <= kRoom * c_hi;
-  if (u < 0) return c_hi >= 0 && c_lo >= kShortest && reach <= kRoom * c_lo;
+  if (u > 0) return c_lo >= 0 && usable(c_hi) && reach <= kRoom * c_hi;
+  if (u < 0) return c_hi >= 0 && usable(c_lo) && reach <= kRoom * c_lo;
   return c_hi >= 0 && c_lo >= 0;  // u = 0: exactly the interval's condition
 }
 

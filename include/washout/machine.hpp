@@ -78,7 +78,9 @@ struct Hexapod {
   double angle_max = 30.0 * M_PI / 180.0;
 
   /// Inverse kinematics, closed form: the six leg lengths of a pose (ft).
-  [[nodiscard]] Vector6d legs(const Pose& q) const { return legs(q, AngleTrig<double>(q.attitude)); }
+  [[nodiscard]] Vector6d legs(const Pose& q) const {
+    return legs(q, AngleTrig<double>(q.attitude));
+  }
   /// The same, with the sines and cosines of q's angles already evaluated.
   [[nodiscard]] Vector6d legs(const Pose& q, const AngleTrig<double>& trig) const {
     Arms arms;

@@ -261,9 +261,9 @@ class Pipeline {
   std::optional<LimitStage> limits_;
   Command cmd_{};
   AngleTrig<double> trig_head_;  ///< the sines and cosines of cmd_.head's angles
-  Pose previous_;            ///< the head pose sent one step before cmd_.head
-  double h_previous_ = 0.0;  ///< the length of the step from previous_ to cmd_.head
-  Pose held_;                ///< the pose a freeze holds or a park fades from
+  Pose previous_;                ///< the head pose sent one step before cmd_.head
+  double h_previous_ = 0.0;      ///< the length of the step from previous_ to cmd_.head
+  Pose held_;                    ///< the pose a freeze holds or a park fades from
   double fade_time_ = 0.0;
   MachineState frozen_from_ = MachineState::kRunning;
 };
