@@ -169,7 +169,6 @@ struct Hexapod {
     static_assert(sizeof(v) == 18 * sizeof(double), "six 3-vectors, contiguous");
     return Eigen::Map<const Eigen::Matrix<double, 3, 6>>(v[0].data()).transpose();
   }
-  static std::size_t index(int i) { return static_cast<std::size_t>(i); }
   static std::array<Vector3d, 6> zeros() {
     std::array<Vector3d, 6> z;
     z.fill(Vector3d::Zero());
