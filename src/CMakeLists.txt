@@ -38,14 +38,18 @@ target_include_directories(washout_machine_file PUBLIC ${CMAKE_CURRENT_SOURCE_DI
 target_link_libraries(washout_machine_file PUBLIC washout::washout PRIVATE nlohmann_json::nlohmann_json)
 washout_add_warnings(washout_machine_file)
 
-# The application layer (src/app): what every front end assembles, the same way.
+# The application layer (src/app): what every front end assembles, the same way: the
+# parameter table, preset files, one parallel-for.
 find_package(Threads REQUIRED)
-add_library(washout_app INTERFACE)
-target_include_directories(washout_app INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/app)
-target_link_libraries(washout_app INTERFACE Threads::Threads)
+add_library(washout_app STATIC app/parameter_table.cpp app/preset_file.cpp)
+set_target_properties(washout_app PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(washout_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/app)
+target_link_libraries(washout_app PUBLIC washout::washout Threads::Threads
+                      PRIVATE nlohmann_json::nlohmann_json)
+washout_add_warnings(washout_app)
 
 # Replays of trajectories through the stepper, their summaries and the eps fit.
-add_library(washout_replay STATIC replay/replay.cpp replay/omct.cpp replay/preset_file.cpp)
+add_library(washout_replay STATIC replay/replay.cpp replay/omct.cpp)
 set_target_properties(washout_replay PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(washout_replay PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/replay)
 target_link_libraries(washout_replay PUBLIC washout::washout washout_io washout_machine_file
@@ -84,7 +88,9 @@ else()
 endif()
 washout_add_warnings(washout_optimum)
 
-add_executable(washout-cli cli/main.cpp)
+add_executable(washout-cli cli/main.cpp cli/options.cpp cli/replay.cpp cli/report.cpp
+               cli/compare.cpp cli/sweep.cpp cli/tune.cpp cli/omct.cpp cli/score.cpp
+               cli/optimum.cpp cli/judge.cpp cli/live.cpp cli/convert.cpp cli/lists.cpp)
 set_target_properties(washout-cli PROPERTIES OUTPUT_NAME washout)
 target_link_libraries(washout-cli PRIVATE washout_replay washout_live washout_tune washout_optimum
                       CLI11::CLI11)

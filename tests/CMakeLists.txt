@@ -62,6 +62,13 @@ endforeach()
 # A step allocates nothing: Eigen's run-time malloc check is on in this one.
 target_compile_definitions(stepper_test PRIVATE EIGEN_RUNTIME_NO_MALLOC)
 
+# The parameter table and preset files (src/app).
+add_executable(parameter_table_test parameter_table_test.cpp)
+target_link_libraries(parameter_table_test PRIVATE washout_app GTest::gtest_main)
+target_compile_definitions(parameter_table_test PRIVATE WASHOUT_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
+washout_add_warnings(parameter_table_test)
+gtest_discover_tests(parameter_table_test DISCOVERY_TIMEOUT 60)
+
 # The reference aircraft and its trajectory files.
 add_executable(aircraft_test aircraft_test.cpp)
 target_link_libraries(aircraft_test PRIVATE washout_aircraft washout_io GTest::gtest_main)

@@ -30,19 +30,21 @@ std::vector<Flight> task_flights() {
 TEST(Tune, OneKnobMatchesADirectScan) {
   const auto flights = task_flights();
   const Machine m = report_gantry();
-  const Parameters index = find_preset("landing-case2-stable")->parameters(0.05);
-  ClassicalParameters c0;
-  c0.h = 0.05;
-  const std::vector<Knob> knobs = {{"scale", 0.1, 1.0, false}};
+  app::Laws base;
+  base.quasi = find_preset("landing-case2-stable")->parameters(0.05);
+  base.classical.h = 0.05;
+  const std::vector<Knob> knobs = {{"classical_scale", 0.1, 1.0, false}};
   Options o;
   o.evaluations = 60;
-  const Result r = tune_classical(c0, index, knobs, flights, m, o);
+  const Result r = tune(app::Scope::kClassical, base, knobs, flights, m, o);
+  // The scan sets the scale directly (not through the table): every axis's.
   auto E = [&](double scale) {
     return mean_error(
         [&](const Flight& f) {
-          ClassicalParameters c = apply(c0, knobs, {scale});
+          ClassicalParameters c = base.classical;
+          c.scale.setConstant(scale);
           c.h = f.h;
-          return replay::replay_classical(f.frames, c, index, nullptr, m);
+          return replay::replay_classical(f.frames, c, base.quasi, nullptr, m);
         },
         flights, 0);
   };
@@ -60,13 +62,20 @@ TEST(Tune, OneKnobMatchesADirectScan) {
 
 TEST(Tune, NeverWorseThanTheStartAndWithinBounds) {
   const auto flights = task_flights();
-  const Parameters base = find_preset("landing-case2-stable")->parameters(0.05);
-  const auto knobs = quasi_optimum_knobs(base);
+  app::Laws base;
+  base.quasi = find_preset("landing-case2-stable")->parameters(0.05);
+  const auto knobs = tune::knobs(app::Scope::kQuasiOptimum, base);
+  // The quasi-optimum's knobs: eps, T, k, k_beta, k_omega, d and three stabilisers.
+  ASSERT_EQ(knobs.size(), 11U);
+  EXPECT_EQ(knobs[0].name, "T");
+  EXPECT_NEAR(knobs[1].lo, base.quasi.eps / 100, 1e-15);  // eps: around the base, ÷/× 100
+  EXPECT_EQ(knobs[5].name, "d_x");
+  EXPECT_EQ(knobs[5].hi, base.quasi.d_x * 4);
   Options o;
   o.evaluations = 25;
   int calls = 0;
   o.progress = [&](int n, double, double) { calls = n; };
-  const Result r = tune_quasi_optimum(base, knobs, flights, report_gantry(), o);
+  const Result r = tune(app::Scope::kQuasiOptimum, base, knobs, flights, report_gantry(), o);
   EXPECT_LE(r.E_best, r.E_start);
   EXPECT_EQ(calls, r.evaluations);
   EXPECT_LE(r.evaluations, 25);
@@ -79,26 +88,30 @@ TEST(Tune, NeverWorseThanTheStartAndWithinBounds) {
 TEST(Tune, PresetFileRoundTripsAndRefusesNonsense) {
   const auto dir = std::filesystem::temp_directory_path() / "washout_tune_test";
   std::filesystem::create_directories(dir);
-  replay::PresetFile f;
+  app::PresetFile f;
   f.preset = "tracking-case4-stable";
-  f.parameters = {{"eps", 0.002}, {"d_y", 7.5}, {"attitude_return", 12.0}};
+  f.parameters.set("eps", 0.002);
+  f.parameters.set("d_y", 7.5);
+  f.parameters.set("attitude_return", 12.0);
+  f.parameters.set_text("heading", "initial");
   f.tuned_json = "{\"machine\": \"report-gantry\"}";
   const std::string path = (dir / "p.json").string();
   {
     std::ofstream os(path);
-    replay::write_preset_file(os, f);
+    app::write_preset_file(os, f);
   }
-  const replay::PresetFile g = replay::read_preset_file(path);
+  const app::PresetFile g = app::read_preset_file(path);
   EXPECT_EQ(g.preset, f.preset);
   EXPECT_EQ(g.algorithm, "quasi-optimum");
-  ASSERT_EQ(g.parameters.size(), 3U);
+  ASSERT_EQ(g.parameters.numbers.size(), 3U);
+  ASSERT_EQ(g.parameters.words.size(), 1U);
   // Under the choices: the file's values, except what an option gave.
-  replay::ParameterChoices c;
-  c.preset = g.preset;
-  c.eps = 0.5;  // an explicit --eps wins
-  replay::fill_choices(g, find_preset(g.preset)->parameters(0.05), c);
-  const Parameters p = c.resolve(0.05);
+  app::Choices c;
+  c.set("eps", 0.5);  // an explicit --eps wins
+  app::fill_choices(g, c);
+  const Parameters p = app::resolve(c, 0.05).quasi;
   const Parameters base = find_preset(g.preset)->parameters(0.05);
+  EXPECT_EQ(p.heading_reference, HeadingReference::kInitial);
   EXPECT_EQ(p.eps, 0.5);
   EXPECT_EQ(p.d_y, 7.5);
   EXPECT_EQ(p.d_x, base.d_x);
@@ -108,13 +121,18 @@ TEST(Tune, PresetFileRoundTripsAndRefusesNonsense) {
        {"{\"preset\": \"nope\", \"parameters\": {}}",
         "{\"preset\": \"tracking-case4-stable\", \"parameters\": {\"warp\": 1}}",
         "{\"preset\": \"tracking-case4-stable\", \"parameters\": {\"eps\": \"x\"}}",
+        "{\"preset\": \"tracking-case4-stable\", \"parameters\": {\"eps\": -1}}",
+        "{\"preset\": \"tracking-case4-stable\", \"parameters\": {\"d\": 3}}",
+        "{\"preset\": \"tracking-case4-stable\", \"parameters\": {\"classical_scale\": 0.5}}",
+        "{\"preset\": \"tracking-case4-stable\", \"parameters\": {\"h\": 0.01}}",
+        "{\"preset\": \"tracking-case4-stable\", \"parameters\": {\"heading\": \"north\"}}",
         "{\"preset\": \"tracking-case4-stable\", \"algorithm\": \"magic\", \"parameters\": {}}",
         "not json"}) {
     {
       std::ofstream os(path);
       os << bad;
     }
-    EXPECT_THROW((void)replay::read_preset_file(path), replay::OptionError) << bad;
+    EXPECT_THROW((void)app::read_preset_file(path), app::OptionError) << bad;
   }
 }
 

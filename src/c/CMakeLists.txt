@@ -15,7 +15,8 @@ foreach(kind SHARED STATIC)
     set(t washout_c_static)
   endif()
   add_library(${t} ${kind} $<TARGET_OBJECTS:washout_c_objects> $<TARGET_OBJECTS:washout_replay>
-                         $<TARGET_OBJECTS:washout_machine_file> $<TARGET_OBJECTS:washout_io>)
+                         $<TARGET_OBJECTS:washout_machine_file> $<TARGET_OBJECTS:washout_io>
+                         $<TARGET_OBJECTS:washout_app>)
   add_library(washout::${t} ALIAS ${t})
   set_target_properties(${t} PROPERTIES OUTPUT_NAME washout_c VERSION ${PROJECT_VERSION}
                                         SOVERSION ${PROJECT_VERSION_MAJOR})

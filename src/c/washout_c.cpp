@@ -1,6 +1,6 @@
 // The C interface (washout/washout.h) over the one pipeline: Pipeline<Stepperd> or
 // Pipeline<ClassicalStepper> on the named machine, with the parameters resolved as
-// `washout replay` resolves them (replay::ParameterChoices).
+// `washout replay` resolves them (app::resolve, the parameter table's).
 // Nothing throws across it: every entry point catches and returns a status.
 
 #include <cmath>
@@ -12,6 +12,7 @@
 #include <variant>
 
 #include "machine_file.hpp"
+#include "parameter_table.hpp"
 #include "replay.hpp"
 #include "washout/classical.hpp"
 #include "washout/hosts.hpp"
@@ -141,16 +142,18 @@ int washout_create(const washout_config* config, washout_filter** out) {
   }
   try {
     // The parameters as `washout replay [--algorithm A] --preset P --heading H` resolves them.
-    washout::replay::ParameterChoices choices;
-    if (config->preset != nullptr) choices.preset = config->preset;
+    washout::app::Choices choices;
+    if (config->preset != nullptr) choices.set_preset(config->preset);
+    const char* heading = nullptr;
     switch (config->heading) {
       case WASHOUT_HEADING_DEFAULT:
-      case WASHOUT_HEADING_WASHOUT: choices.heading = "washout"; break;
-      case WASHOUT_HEADING_NONE: choices.heading = "none"; break;
-      case WASHOUT_HEADING_INITIAL: choices.heading = "initial"; break;
+      case WASHOUT_HEADING_WASHOUT: heading = "washout"; break;
+      case WASHOUT_HEADING_NONE: heading = "none"; break;
+      case WASHOUT_HEADING_INITIAL: heading = "initial"; break;
       default: return fail(WASHOUT_INVALID_ARGUMENT, "washout_create: unknown heading");
     }
-    const washout::Parameters p = choices.resolve(config->dt, /*law_needed=*/!classical);
+    choices.set_text("heading", heading);
+    const washout::app::Laws laws = washout::app::resolve(choices, config->dt, !classical);
     washout::Machine m;
     try {
       m = washout::machine_file::load(config->machine);
@@ -159,10 +162,10 @@ int washout_create(const washout_config* config, washout_filter** out) {
     }
     if (classical) {
       *out = new washout_filter{washout::Pipeline<washout::ClassicalStepper>(
-                                    washout::ClassicalStepper(choices.classical(p)), m),
+                                    washout::ClassicalStepper(laws.classical), m),
                                 config->dt};
     } else {
-      *out = new washout_filter{washout::Pipeline<washout::Stepperd>(washout::Stepperd(p), m),
+      *out = new washout_filter{washout::Pipeline<washout::Stepperd>(washout::Stepperd(laws.quasi), m),
                                 config->dt};
     }
     last_error.clear();

@@ -55,18 +55,19 @@ std::vector<Contestant> contestants(const std::string& report_preset, double h,
   std::vector<Contestant> out;
   out.push_back({report_preset, "quasi-optimum", index, {}});
   out.push_back({stable, "quasi-optimum", find_preset(stable)->parameters(h), {}});
-  const replay::PresetFile tq =
-      replay::read_preset_file(data_dir + "/presets/tuned-quasi-optimum-hexapod-generic.json");
-  Parameters tuned = find_preset(tq.preset)->parameters(h);
-  for (const auto& [name, value] : tq.parameters) replay::set_parameter(tuned, name, value);
-  out.push_back({"tuned quasi-optimum", "quasi-optimum", tuned, {}});
-  ClassicalParameters c;
-  c.h = h;
-  out.push_back({"classical", "classical", index, c});
-  const replay::PresetFile tc =
-      replay::read_preset_file(data_dir + "/presets/tuned-classical-hexapod-generic.json");
-  for (const auto& [name, value] : tc.parameters) replay::set_classical(c, name, value);
-  out.push_back({"tuned classical", "classical", index, c});
+  // The tuned presets' values over their base preset (quasi-optimum) and over the
+  // classical's defaults at step h (the classical's heading stage and g its own).
+  const app::PresetFile tq =
+      app::read_preset_file(data_dir + "/presets/tuned-quasi-optimum-hexapod-generic.json");
+  const app::Laws tuned = app::with_values({find_preset(tq.preset)->parameters(h), {}}, tq.parameters);
+  out.push_back({"tuned quasi-optimum", "quasi-optimum", tuned.quasi, {}});
+  app::Laws c;
+  c.classical.h = h;
+  out.push_back({"classical", "classical", index, c.classical});
+  const app::PresetFile tc =
+      app::read_preset_file(data_dir + "/presets/tuned-classical-hexapod-generic.json");
+  c = app::with_values(c, tc.parameters);
+  out.push_back({"tuned classical", "classical", index, c.classical});
   return out;
 }
 

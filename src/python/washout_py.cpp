@@ -13,10 +13,10 @@
 #include <vector>
 
 #include "machine_file.hpp"
+#include "parameter_table.hpp"
 #include "replay.hpp"
 
 namespace py = pybind11;
-using washout::replay::ParameterChoices;
 
 namespace {
 
@@ -58,120 +58,93 @@ double number(const py::handle& v, const std::string& name) {
   }
 }
 
-// The keyword options, named as the CLI's with '_' for '-' (tilt_rate_max in deg/s, as
-// --tilt-rate-max), into the library's ParameterChoices.
-ParameterChoices choices_from(const std::optional<std::string>& preset, const py::kwargs& options) {
-  ParameterChoices c;
-  if (preset) c.preset = *preset;
-  struct Field {
-    const char* name;
-    std::optional<double> ParameterChoices::*member;
-  };
-  static const Field fields[] = {
-      {"T", &ParameterChoices::T},
-      {"eps", &ParameterChoices::eps},
-      {"k", &ParameterChoices::k},
-      {"k_beta", &ParameterChoices::K_beta},
-      {"k_omega", &ParameterChoices::K_omega},
-      {"beta_max_sq", &ParameterChoices::beta_max_sq},
-      {"g", &ParameterChoices::g},
-      {"beta_floor_sq", &ParameterChoices::beta_floor_sq},
-      {"omega_floor_sq", &ParameterChoices::omega_floor_sq},
-      {"attitude_return", &ParameterChoices::attitude_return},
-      {"gamma_leak", &ParameterChoices::gamma_leak},
-      {"tilt_rate_max", &ParameterChoices::tilt_rate_max},
-      {"tilt_gain_fraction", &ParameterChoices::tilt_gain_fraction},
-      {"trim_return", &ParameterChoices::trim_return_frequency},
-      {"attitude_limit", &ParameterChoices::attitude_limit},
-      {"accel_limit", &ParameterChoices::accel_limit},
-      {"attitude_accel_limit", &ParameterChoices::attitude_accel_limit},
-  };
+// The keyword options: the parameter table's names (parameter_table.hpp), in its units; a
+// number as a number or as text with a unit ("0.03Hz"), a vector as a sequence, a word as
+// a string.
+washout::app::Choices choices_from(const py::kwargs& options) {
+  washout::app::Choices c;
   for (const auto& [key, value] : options) {
     const std::string name = py::str(key);
-    bool known = false;
-    for (const Field& f : fields) {
-      if (name == f.name) {
-        c.*(f.member) = number(value, name);
-        known = true;
+    const washout::app::ParameterEntry* e = washout::app::find_parameter(name);
+    if (!e) throw py::type_error("replay: unknown option '" + name + "'");
+    try {
+      if (py::isinstance<py::str>(value)) {
+        c.set_text(name, py::str(value));
+      } else if (!e->is_number()) {
+        throw py::type_error(name + ": expected a string");
+      } else if (e->components == 3 && name == e->name) {
+        const py::sequence v = py::reinterpret_borrow<py::sequence>(value);
+        if (v.size() != 3) throw py::value_error(name + ": expected three numbers");
+        for (int i = 0; i < 3; ++i) c.set(e->component(i), number(v[static_cast<std::size_t>(i)], name));
+      } else {
+        c.set(name, number(value, name));
       }
+    } catch (const washout::app::OptionError& err) {
+      throw py::value_error(err.what());
     }
-    if (name == "d") {
-      for (const py::handle v : value) c.d.push_back(number(v, "d"));
-      known = true;
-    } else if (name == "heading" || name == "mode") {
-      (name == "heading" ? c.heading : c.mode) = py::str(value);
-      known = true;
-    } else if (name == "yaw_washout") {
-      c.yaw_washout = py::isinstance<py::str>(value) ? std::string(py::str(value))
-                                                     : std::to_string(number(value, name));
-      known = true;
-    }
-    if (!known) throw py::type_error("replay: unknown option '" + name + "'");
   }
   return c;
 }
 
-std::optional<washout::Machine> machine_from(const std::optional<std::string>& machine) {
-  if (!machine) return std::nullopt;
+std::optional<washout::Machine> machine_from(const std::string& machine) {
+  if (machine.empty()) return std::nullopt;
   try {
-    return washout::machine_file::load(*machine);
+    return washout::machine_file::load(machine);
   } catch (const std::exception& e) {
     throw py::value_error(std::string("--machine: ") + e.what());
   }
 }
 
 py::object replay(const py::array_t<double, py::array::c_style | py::array::forcecast>& samples,
-                  const std::optional<std::string>& preset, std::optional<double> h,
-                  const std::optional<std::string>& machine, const std::string& algorithm,
                   bool with_summary, const py::kwargs& options) {
+  const washout::app::Choices c = choices_from(options);
+  const std::optional<double> h = c.step();
+  const std::string algorithm = c.algorithm();
   if (samples.ndim() != 2 || samples.shape(1) != 10) {
     throw py::value_error("samples: an N x 10 array (t, phi, theta, psi, ax, ay, az, p, q, r)");
   }
   const py::ssize_t n = samples.shape(0);
   if (n < 1 || (!h && n < 2)) throw py::value_error("samples: one row: give h to set the step");
   const auto x = samples.unchecked<2>();
-  const double step = h ? *h : x(1, 0) - x(0, 0);
-  if (!(std::isfinite(step) && step > 0)) throw py::value_error("h: must be finite and > 0");
-  const ParameterChoices c = choices_from(preset, options);
-  const std::optional<washout::Machine> m = machine_from(machine);
-  washout::Parameters p;
+  // Frames from the array through the replay's frame source (its checks and its grid).
+  py::ssize_t i = 0;
+  washout::replay::FrameSource source(
+      [&](washout::replay::Frame& f, double& resolution) {
+        if (i == n) return false;
+        f.t = x(i, 0);
+        f.sample.attitude = {x(i, 1), x(i, 2), x(i, 3)};
+        f.sample.accel = washout::Vector3d(x(i, 4), x(i, 5), x(i, 6));
+        f.sample.omega = washout::Vector3d(x(i, 7), x(i, 8), x(i, 9));
+        f.position.reset();
+        f.line = static_cast<std::size_t>(++i);
+        resolution = 0;  // binary times
+        return true;
+      },
+      h, [](std::size_t line, bool, const std::string& what) {
+        throw py::value_error("samples row " + std::to_string(line - 1) + ": " + what);
+      });
+  std::vector<washout::replay::Frame> frames;
+  for (washout::replay::Frame f; source.next(f);) frames.push_back(f);
+  const std::optional<washout::Machine> m = machine_from(c.machine());
+  washout::app::Laws laws;
   try {
-    p = c.resolve(step, algorithm != "classical");
-  } catch (const washout::replay::OptionError& e) {
+    laws = washout::app::resolve(c, source.step(), algorithm != "classical");
+  } catch (const washout::app::OptionError& e) {
     throw py::value_error(e.what());
   }
-  // Frames straight from the array, with the replay's checks on time (FrameReader's).
-  py::ssize_t i = 0;
-  washout::replay::FrameClock clock(step);
-  auto next = [&](washout::replay::Frame& f) {
-    if (i == n) return false;
-    f.t = x(i, 0);
-    if (i > 0 && !(f.t > x(i - 1, 0))) {
-      throw py::value_error("samples row " + std::to_string(i) + ": t does not increase");
-    }
-    using Verdict = washout::replay::FrameClock::Verdict;
-    if (const Verdict v = clock.next(f.t); !h && v != Verdict::kFirst && v != Verdict::kStep) {
-      throw py::value_error("samples row " + std::to_string(i) +
-                            ": the step is not uniform (give h)");
-    }
-    f.sample.attitude = {x(i, 1), x(i, 2), x(i, 3)};
-    f.sample.accel = washout::Vector3d(x(i, 4), x(i, 5), x(i, 6));
-    f.sample.omega = washout::Vector3d(x(i, 7), x(i, 8), x(i, 9));
-    f.position.reset();
-    f.line = static_cast<std::size_t>(i) + 1;
-    ++i;
-    return true;
-  };
-  ArraySink sink(n);
+  ArraySink sink(static_cast<py::ssize_t>(frames.size()));
   washout::replay::Summary summary;
   try {
-    if (algorithm == "classical") {
-      summary = washout::replay::replay_classical(next, c.classical(p), p, &sink, "samples", m);
-    } else if (algorithm == "quasi-optimum") {
-      summary = washout::replay::replay(next, p, &sink, "samples", m);
-    } else {
-      throw py::value_error("algorithm: '" + algorithm + "' is not quasi-optimum or classical");
-    }
+    washout::replay::Session session =
+        washout::replay::make_session(laws, algorithm, m, &sink, "samples");
+    std::size_t k = 0;
+    summary = washout::replay::replay(
+        [&](washout::replay::Frame& f) {
+          if (k == frames.size()) return false;
+          f = frames[k++];
+          return true;
+        },
+        session);
   } catch (const washout::replay::ReplayError& e) {
     throw py::value_error(e.what());
   }
@@ -185,9 +158,7 @@ py::object replay(const py::array_t<double, py::array::c_style | py::array::forc
 // The pipeline for a host loop in Python: one frame in, the machine's command out.
 class PyPipeline {
  public:
-  PyPipeline(const std::string& preset, const std::string& machine, double h,
-             const std::string& heading)
-      : pipe_(make(preset, machine, h, heading)) {}
+  explicit PyPipeline(const py::kwargs& options) : pipe_(make(choices_from(options))) {}
 
   void engage(const std::vector<double>& frame) { check(pipe_.engage(sample(frame))); }
   py::dict step(const std::vector<double>& frame) {
@@ -208,16 +179,14 @@ class PyPipeline {
   [[nodiscard]] std::string state() const { return std::string(washout::to_string(pipe_.state())); }
 
  private:
-  static washout::Pipeline<washout::Stepperd> make(const std::string& preset,
-                                                   const std::string& machine, double h,
-                                                   const std::string& heading) {
-    ParameterChoices c;
-    c.preset = preset;
-    c.heading = heading;
+  // The quasi-optimum's pipeline; a machine and the step are required.
+  static washout::Pipeline<washout::Stepperd> make(const washout::app::Choices& c) {
+    const std::optional<washout::Machine> m = machine_from(c.machine());
+    if (!m || !c.step()) throw py::value_error("Pipeline: a machine and the step h are required");
     try {
-      const washout::Parameters p = c.resolve(h);
-      return washout::Pipeline<washout::Stepperd>(washout::Stepperd(p), *machine_from(machine));
-    } catch (const washout::replay::OptionError& e) {
+      return washout::Pipeline<washout::Stepperd>(
+          washout::Stepperd(washout::app::resolve(c, *c.step()).quasi), *m);
+    } catch (const washout::app::OptionError& e) {
       throw py::value_error(e.what());
     }
   }
@@ -256,16 +225,36 @@ PYBIND11_MODULE(washout, m) {
         return names;
       },
       "The built-in machine names (a machine file's path works too).");
-  m.def("replay", &replay, py::arg("samples"), py::kw_only(), py::arg("preset") = py::none(),
-        py::arg("h") = py::none(), py::arg("machine") = py::none(),
-        py::arg("algorithm") = "quasi-optimum", py::arg("summary") = false,
+  m.def(
+      "parameters",
+      [] {
+        py::list entries;
+        for (const washout::app::ParameterEntry& e : washout::app::parameter_table()) {
+          py::dict d;
+          d["name"] = std::string(e.name);
+          std::vector<std::string> components;
+          for (int i = 0; i < e.components; ++i) components.push_back(e.component(i));
+          d["components"] = components;
+          d["unit"] = std::string(e.unit);
+          d["words"] = std::string(e.words);
+          d["example"] = std::string(e.example);
+          d["option"] = e.option();
+          d["doc"] = std::string(e.doc);
+          entries.append(d);
+        }
+        return entries;
+      },
+      "The parameter table: every keyword replay and Pipeline take (docs/parameters.md).");
+  m.def("replay", &replay, py::arg("samples"), py::kw_only(), py::arg("summary") = false,
         "Replays an N x 10 array (t, phi, theta, psi, ax, ay, az, p, q, r) as `washout replay` "
-        "does with the same options; returns {column name: array}, or with summary=True "
-        "({column name: array}, the summary of `replay --summary` as a dict, the referee's "
+        "does with the same options, the keywords of parameters() (preset, machine, h, "
+        "algorithm, T, ...); returns {column name: array}, or with summary=True ({column "
+        "name: array}, the summary of `replay --summary` as a dict, the referee's "
         "perceived_error in it).");
   py::class_<PyPipeline>(m, "Pipeline")
-      .def(py::init<const std::string&, const std::string&, double, const std::string&>(),
-           py::arg("preset"), py::arg("machine"), py::arg("h"), py::arg("heading") = "washout")
+      .def(py::init<const py::kwargs&>(),
+           "The quasi-optimum's pipeline on a machine: the keywords of parameters(); machine "
+           "and h required; the heading stage the preset's unless given, as replay's.")
       .def("engage", &PyPipeline::engage, py::arg("frame"))
       .def("step", &PyPipeline::step, py::arg("frame"))
       .def("idle", &PyPipeline::idle)

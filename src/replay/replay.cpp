@@ -108,79 +108,52 @@ JsbsimColumns columns_of(const io::CsvReader& csv, InputFormat format) {
 }
 }  // namespace
 
-FrameReader::FrameReader(const std::string& path, std::optional<double> step, InputFormat format)
-    : csv_(open_csv(path, format)),
-      format_(format),
-      c_(columns_of(csv_, format)),
-      uniform_check_(!step.has_value()) {
-  if (format_ == InputFormat::kReplay) {
-    c_x_ = csv_.find_column("x");
-    c_y_ = csv_.find_column("y");
-    c_z_ = csv_.find_column("z");
-  }
+FrameSource::FrameSource(Read read, std::optional<double> step, Fail fail)
+    : read_(std::move(read)), fail_(std::move(fail)), uniform_check_(!step.has_value()) {
   if (step) {
-    if (!(std::isfinite(*step) && *step > 0)) {
-      throw io::CsvError(path, 0, 0, "step h must be finite and > 0");
-    }
+    if (!(std::isfinite(*step) && *step > 0)) fail_(0, false, "step h must be finite and > 0");
     step_ = *step;
     clock_ = FrameClock(step_);
     return;
   }
-  // The step is the input's: read the first two rows ahead.
+  // The step is the input's: read the first two frames ahead.
   Frame first, second;
-  if (!read(first)) throw io::CsvError(path, csv_.line(), 0, "no data rows");
-  const double first_resolution = io::printed_resolution(csv_.cell(c_.t));
-  if (!read(second)) {
-    throw io::CsvError(path, csv_.line(), 0, "one data row: give --h to set the step");
-  }
+  double first_resolution = 0, second_resolution = 0;
+  if (!read_(first, first_resolution)) fail_(0, false, "no data rows");
+  if (!read_(second, second_resolution)) fail_(first.line, false, "one data row: give --h to set the step");
+  if (!(second.t > first.t)) fail_(second.line, true, "time does not increase strictly");
   step_ = second.t - first.t;
   clock_ = FrameClock(step_);
   (void)clock_.next(first.t, first_resolution);
-  (void)clock_.next(second.t, io::printed_resolution(csv_.cell(c_.t)));
+  (void)clock_.next(second.t, second_resolution);
+  last_t_ = second.t;
   pending_ = first;
   second_ = second;
 }
 
-bool FrameReader::read(Frame& f) {
-  if (!csv_.next()) return false;
-  f.line = csv_.line();
-  f.t = csv_.number(c_.t);
-  if (last_t_ && !(f.t > *last_t_)) {
-    throw io::CsvError(csv_.path(), f.line, c_.t + 1, "time does not increase strictly");
-  }
-  const double resolution = io::printed_resolution(csv_.cell(c_.t));
+bool FrameSource::read(Frame& f) {
+  double resolution = 0;
+  if (!read_(f, resolution)) return false;
+  if (last_t_ && !(f.t > *last_t_)) fail_(f.line, true, "time does not increase strictly");
   if (!uniform_check_) {
     if (last_t_ && f.t - *last_t_ > kLongestFilledGap) {
-      throw io::CsvError(csv_.path(), f.line, c_.t + 1,
-                         "time jumps by " + io::format_double(f.t - *last_t_) +
-                             " s after the last row: more than the " +
-                             io::format_double(kLongestFilledGap) +
-                             " s a replay fills (a pause or reposition: split the file there)");
+      fail_(f.line, true,
+            "time jumps by " + io::format_double(f.t - *last_t_) + " s after the last row: more than the " +
+                io::format_double(kLongestFilledGap) +
+                " s a replay fills (a pause or reposition: split the file there)");
     }
     if (clock_.next(f.t, resolution) != FrameClock::Verdict::kFirst) fill_ = clock_.steps() - 1;
-  } else if (clock_.h() > 0 && clock_.next(f.t, resolution) != FrameClock::Verdict::kStep) {
-    throw io::CsvError(csv_.path(), f.line, c_.t + 1,
-                       "time step " + io::format_double(f.t - *last_t_) + " differs from " +
-                           io::format_double(step_) +
-                           " by more than 0.1 % and the times' rounding: the step is not "
-                           "uniform (give --h)");
+  } else if (clock_.next(f.t, resolution) != FrameClock::Verdict::kStep) {
+    fail_(f.line, true,
+          "time step " + io::format_double(f.t - *last_t_) + " differs from " +
+              io::format_double(step_) +
+              " by more than 0.1 % and the times' rounding: the step is not uniform (give --h)");
   }
   last_t_ = f.t;
-  auto number = [this](std::size_t i) { return csv_.number(i); };
-  if (format_ != InputFormat::kReplay) {
-    f.sample = c_.sample(number);
-  } else {
-    f.sample.attitude = {number(c_.phi), number(c_.theta), number(c_.psi)};
-    f.sample.accel = Vector3d(number(c_.ax), number(c_.ay), number(c_.az));
-    f.sample.omega = Vector3d(number(c_.p), number(c_.q), number(c_.r));
-  }
-  if (c_x_ && c_y_ && c_z_) {
-    f.position = Vector3d(csv_.number(*c_x_), csv_.number(*c_y_), csv_.number(*c_z_));
-  }
   return true;
 }
 
-bool FrameReader::next(Frame& f) {
+bool FrameSource::next(Frame& f) {
   if (fill_ > 0) {  // the frame again, one step later
     f = fill_frame_;
     f.t -= double(--fill_) * step_;
@@ -196,6 +169,39 @@ bool FrameReader::next(Frame& f) {
   if (fill_ > 0) {  // a frame several steps after the last: first the steps before it
     fill_frame_ = f;
     f.t -= double(fill_) * step_;
+  }
+  return true;
+}
+
+FrameReader::FrameReader(const std::string& path, std::optional<double> step, InputFormat format)
+    : csv_(open_csv(path, format)),
+      format_(format),
+      c_(columns_of(csv_, format)),
+      c_x_(format == InputFormat::kReplay ? csv_.find_column("x") : std::nullopt),
+      c_y_(format == InputFormat::kReplay ? csv_.find_column("y") : std::nullopt),
+      c_z_(format == InputFormat::kReplay ? csv_.find_column("z") : std::nullopt),
+      source_([this](Frame& f, double& resolution) { return read(f, resolution); }, step,
+              [this](std::size_t line, bool at_time, const std::string& what) {
+                throw io::CsvError(csv_.path(), line > 0 ? line : csv_.line(),
+                                   at_time ? c_.t + 1 : 0, what);
+              }) {}
+
+bool FrameReader::read(Frame& f, double& resolution) {
+  if (!csv_.next()) return false;
+  f.line = csv_.line();
+  f.t = csv_.number(c_.t);
+  resolution = io::printed_resolution(csv_.cell(c_.t));
+  auto number = [this](std::size_t i) { return csv_.number(i); };
+  if (format_ != InputFormat::kReplay) {
+    f.sample = c_.sample(number);
+  } else {
+    f.sample.attitude = {number(c_.phi), number(c_.theta), number(c_.psi)};
+    f.sample.accel = Vector3d(number(c_.ax), number(c_.ay), number(c_.az));
+    f.sample.omega = Vector3d(number(c_.p), number(c_.q), number(c_.r));
+  }
+  f.position.reset();
+  if (c_x_ && c_y_ && c_z_) {
+    f.position = Vector3d(csv_.number(*c_x_), csv_.number(*c_y_), csv_.number(*c_z_));
   }
   return true;
 }
@@ -660,6 +666,19 @@ Summary Session::summary() const {
   return impl_->finish();
 }
 
+Session make_session(const app::Laws& laws, const std::string& algorithm,
+                     const std::optional<Machine>& machine, RowSink* sink, std::string source) {
+  if (algorithm == "classical")
+    return Session(laws.classical, laws.quasi, machine, sink, std::move(source));
+  return Session(laws.quasi, machine, sink, std::move(source));
+}
+
+Summary replay(const std::function<bool(Frame&)>& next, Session& session) {
+  Frame f;
+  while (next(f)) session.frame(f);
+  return session.summary();
+}
+
 Summary replay(const std::function<bool(Frame&)>& next, const Parameters& p, RowSink* sink,
                const std::string& source, const std::optional<Machine>& machine) {
   return run(Stepperd(p), next, p, sink, source, machine);
@@ -920,102 +939,6 @@ std::optional<EpsFit> fit_eps(const std::vector<Frame>& frames, Parameters p, do
     }
   }
   return EpsFit{hi, s_hi};
-}
-
-ClassicalParameters ParameterChoices::classical(const Parameters& index) const {
-  ClassicalParameters c;
-  c.h = index.h;
-  c.g = index.g;
-  c.heading_reference = index.heading_reference;
-  c.yaw_washout = index.yaw_washout;
-  if (attitude_limit) c.limits.attitude = index.limits.attitude;
-  if (accel_limit) c.limits.accel = index.limits.accel;
-  if (attitude_accel_limit) c.limits.attitude_accel = index.limits.attitude_accel;
-  return c;
-}
-
-double ParameterChoices::yaw_washout_rad_s() const {
-  if (yaw_washout.empty()) return kDefaultYawWashout;
-  std::size_t used = 0;
-  double v = 0;
-  try {
-    v = std::stod(yaw_washout, &used);
-  } catch (const std::exception&) {
-    throw OptionError("--yaw-washout", "cannot read '" + yaw_washout + "'");
-  }
-  const std::string unit = yaw_washout.substr(used);
-  if (unit == "Hz") return 2 * M_PI * v;
-  if (unit.empty() || unit == "rad/s") return v;
-  throw OptionError("--yaw-washout", "unit '" + unit + "' is not Hz or rad/s");
-}
-
-Parameters ParameterChoices::resolve(double step, bool law_needed) const {
-  constexpr double deg = M_PI / 180.0;
-  Parameters p;
-  if (!preset.empty()) {
-    const auto found = find_preset(preset);
-    if (!found) throw OptionError("--preset", "unknown preset '" + preset + "'");
-    p = found->parameters(step);
-  } else if (law_needed) {
-    const std::vector<std::pair<const char*, bool>> required = {{"--T", T.has_value()},
-                                                                {"--eps", eps.has_value()},
-                                                                {"--k", k.has_value()},
-                                                                {"--d", !d.empty()}};
-    for (const auto& [name, given] : required) {
-      if (!given) throw OptionError(name, std::string(name) + ": required without --preset");
-    }
-    p.K_beta = 0.0;
-    p.K_omega = 0.0;
-    p.beta_max_sq = 350.0;
-    p.g = kReportGravity;
-  }
-  if (T) p.T = *T;
-  if (eps) p.eps = *eps;
-  if (k) p.k = *k;
-  if (K_beta) p.K_beta = *K_beta;
-  if (K_omega) p.K_omega = *K_omega;
-  if (beta_max_sq) p.beta_max_sq = *beta_max_sq;
-  if (!d.empty()) {
-    if (d.size() != 3) throw OptionError("--d", "--d: needs three values d_x, d_y, d_z");
-    p.d_x = d[0];
-    p.d_y = d[1];
-    p.d_z = d[2];
-  }
-  if (g) p.g = *g;
-  if (beta_floor_sq) p.beta_floor_sq = *beta_floor_sq;
-  if (omega_floor_sq) p.omega_floor_sq = *omega_floor_sq;
-  if (trim_return_frequency) p.trim_return_frequency = *trim_return_frequency;
-  if (attitude_return) p.attitude_return_time = *attitude_return;
-  if (gamma_leak) p.gamma_leak_time = *gamma_leak;
-  if (tilt_rate_max) p.tilt_rate_max = *tilt_rate_max * deg;
-  if (tilt_gain_fraction) p.tilt_gain_fraction = *tilt_gain_fraction;
-  if (attitude_limit) p.limits.attitude = *attitude_limit * deg;
-  if (accel_limit) p.limits.accel = *accel_limit;
-  if (attitude_accel_limit) p.limits.attitude_accel = *attitude_accel_limit * deg;
-  if (!heading.empty()) {
-    if (heading == "initial") {
-      p.heading_reference = HeadingReference::kInitial;
-    } else if (heading == "washout") {
-      p.heading_reference = HeadingReference::kWashout;
-    } else if (heading == "none") {
-      p.heading_reference = HeadingReference::kNone;
-    } else {
-      throw OptionError("--heading",
-                        "--heading: '" + heading + "' is not none, initial or washout");
-    }
-  }
-  p.yaw_washout = yaw_washout_rad_s();
-  p.h = step;
-  if (mode != "corrected" && mode != "listing") {
-    throw OptionError("--mode", "--mode: '" + mode + "' is not corrected or listing");
-  }
-  p.mode = mode == "listing" ? Mode::kListing : Mode::kCorrected;
-  try {
-    p.validate();
-  } catch (const std::invalid_argument& e) {
-    throw OptionError("", e.what());
-  }
-  return p;
 }
 
 }  // namespace washout::replay

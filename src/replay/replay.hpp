@@ -15,6 +15,7 @@
 #include <washout/washout.hpp>
 
 #include "csv.hpp"
+#include "parameter_table.hpp"
 
 namespace washout::replay {
 
@@ -110,32 +111,32 @@ struct JsbsimColumns {
   [[nodiscard]] std::size_t last() const;
 };
 
-/// Streams frames from a CSV file (extra columns ignored).  Checks that t increases
-/// strictly and, when no step is given, that every frame is one step after the last by
-/// the FrameClock rule.  With a step given, the frames are placed on its grid by their
-/// times, as the live bridge places them: a frame n steps after the last (FrameClock's
-/// steps()) comes n times, the n − 1 before it at its time minus whole steps (a host
-/// slower than the step, as FlightGear is), up to kLongestFilledGap.  Every error names file,
-/// line and column.
-class FrameReader {
+/// The one frame source: an input's frames in order, checked and placed on the step's grid
+/// by the FrameClock rule, whatever they are read from (a file: FrameReader; the Python
+/// module's array).  Time must increase strictly.  Without a step given, the step is the
+/// first two frames' interval and every frame must be one step after the last; with one,
+/// the frames are placed on its grid by their times, as the live bridge places them: a
+/// frame n steps after the last (FrameClock's steps()) comes n times, the n − 1 before it
+/// at its time minus whole steps (a host slower than the step, as FlightGear is), up to
+/// kLongestFilledGap.
+class FrameSource {
  public:
-  FrameReader(const std::string& path, std::optional<double> step,
-              InputFormat format = InputFormat::kReplay);
-  /// The step: the one given, or the input's (from its first two rows).
+  /// The next frame read, and the resolution its time was printed with (0: exact); false
+  /// at the end.
+  using Read = std::function<bool(Frame& f, double& resolution)>;
+  /// Throws the front end's error for the frame at `line` (0: none read), `at_time` when it
+  /// is the frame's time that is wrong.  Must not return.
+  using Fail = std::function<void(std::size_t line, bool at_time, const std::string& what)>;
+  FrameSource(Read read, std::optional<double> step, Fail fail);
+  /// The step: the one given, or the input's (from its first two frames).
   [[nodiscard]] double step() const { return step_; }
-  /// True if a JSBSim log had no gravity column (the standard gravity was used).
-  [[nodiscard]] bool standard_gravity_assumed() const {
-    return !c_.g && format_ == InputFormat::kJsbsim;
-  }
-  /// Next frame; false at the end of the file.  Throws io::CsvError.
+  /// Next frame on the grid; false at the end.
   bool next(Frame& f);
 
  private:
   bool read(Frame& f);
-  io::CsvReader csv_;
-  InputFormat format_;
-  JsbsimColumns c_;  // the replay format's columns in the same places
-  std::optional<std::size_t> c_x_, c_y_, c_z_;
+  Read read_;
+  Fail fail_;
   bool uniform_check_;
   double step_ = 0.0;
   std::optional<Frame> pending_, second_;
@@ -143,6 +144,32 @@ class FrameReader {
   Frame fill_frame_;  // the frame being repeated
   long fill_ = 0;     // how many steps before its time the frame last given stands
   FrameClock clock_{0.0};
+};
+
+/// Streams frames from a CSV file (extra columns ignored) through a FrameSource.  Every
+/// error names file, line and column (io::CsvError).
+class FrameReader {
+ public:
+  FrameReader(const std::string& path, std::optional<double> step,
+              InputFormat format = InputFormat::kReplay);
+  FrameReader(const FrameReader&) = delete;
+  FrameReader& operator=(const FrameReader&) = delete;
+  /// The step: the one given, or the input's (from its first two rows).
+  [[nodiscard]] double step() const { return source_.step(); }
+  /// True if a JSBSim log had no gravity column (the standard gravity was used).
+  [[nodiscard]] bool standard_gravity_assumed() const {
+    return !c_.g && format_ == InputFormat::kJsbsim;
+  }
+  /// Next frame; false at the end of the file.  Throws io::CsvError.
+  bool next(Frame& f) { return source_.next(f); }
+
+ private:
+  bool read(Frame& f, double& resolution);
+  io::CsvReader csv_;
+  InputFormat format_;
+  JsbsimColumns c_;  // the replay format's columns in the same places
+  std::optional<std::size_t> c_x_, c_y_, c_z_;
+  FrameSource source_;
 };
 
 /// Every frame of a file, for replays that run many times (report, fit, sweep).
@@ -305,6 +332,14 @@ class Session {
   std::unique_ptr<Impl> impl_;
 };
 
+/// The session of the law `algorithm` names, "quasi-optimum" or "classical" (whose index
+/// S takes laws.quasi's weights and d), with `laws` (app::resolve's).
+[[nodiscard]] Session make_session(const app::Laws& laws, const std::string& algorithm,
+                                   const std::optional<Machine>& machine, RowSink* sink,
+                                   std::string source = "input");
+/// Every frame `next` gives (false at the end) through `session`; its summary.
+[[nodiscard]] Summary replay(const std::function<bool(Frame&)>& next, Session& session);
+
 /// Replays frames given by `next` (false at the end) with parameters p (whose h is the
 /// step) through the pipeline: engage on the first frame, then step once per frame, the
 /// first included.  Writes one row per frame to `out` if given.  With a machine, the
@@ -360,49 +395,6 @@ struct ReplayOutcome {
                                        const ClassicalParameters& c, const Parameters& index,
                                        std::ostream* out = nullptr,
                                        const std::optional<Machine>& machine = std::nullopt);
-
-/// A bad or missing option, named as the CLI spells it (e.g. "--T").
-class OptionError : public std::invalid_argument {
- public:
-  OptionError(std::string option, const std::string& what)
-      : std::invalid_argument(what), option_(std::move(option)) {}
-  [[nodiscard]] const std::string& option() const { return option_; }
-
- private:
-  std::string option_;
-};
-
-/// The quasi-optimum's parameters as a user chooses them: a preset and the options that
-/// override it, in the CLI's units (degrees where the CLI takes degrees).  One
-/// resolution for every front end: the CLI's `replay`, `compare`, `sweep` and the Python
-/// module's `replay` (same defaults, same numbers).
-struct ParameterChoices {
-  std::string preset;  ///< a name of kPresets or kStablePresets, or empty
-  std::optional<double> T, eps, k, K_beta, K_omega, beta_max_sq, g;
-  std::vector<double> d;  ///< d_x, d_y, d_z, or empty
-  std::optional<double> beta_floor_sq, omega_floor_sq, attitude_return, gamma_leak,
-      tilt_rate_max /*deg/s*/, tilt_gain_fraction, attitude_limit /*deg*/, accel_limit,
-      attitude_accel_limit /*deg/s²*/, trim_return_frequency;
-  std::string heading;      ///< none, initial, washout; empty: the preset's (none without)
-  std::string yaw_washout;  ///< "0.2", "0.2rad/s" or "0.03Hz"; empty: the default
-  std::string mode = "corrected";
-  std::string format = "replay";  ///< the input: replay, jsbsim or flightgear
-
-  [[nodiscard]] InputFormat input_format() const {
-    if (format == "jsbsim") return InputFormat::kJsbsim;
-    return format == "flightgear" ? InputFormat::kFlightgear : InputFormat::kReplay;
-  }
-  /// The yaw-washout break frequency, rad/s.  Throws OptionError.
-  [[nodiscard]] double yaw_washout_rad_s() const;
-  /// The parameters for step `step`: the preset's, or (when `law_needed`, as it is but
-  /// for the classical washout, which takes only the index weights) --T, --eps, --k and
-  /// --d are required; then every option given.  Validated.  Throws OptionError.
-  [[nodiscard]] Parameters resolve(double step, bool law_needed = true) const;
-  /// The classical washout for `index` (resolve(step, false)): its step, g, heading and
-  /// yaw washout from `index`, and the law-limit options where given (unset ones keep
-  /// the classical's defaults).
-  [[nodiscard]] ClassicalParameters classical(const Parameters& index) const;
-};
 
 /// The one classical parameter that makes the peak excursion equal `limit` on the
 /// most-used axis: the scale (the same on every axis) where full scale leaves the limit,

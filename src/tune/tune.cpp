@@ -5,7 +5,6 @@
 #include <nlopt.hpp>
 
 #include "parallel.hpp"
-#include "preset_file.hpp"
 
 namespace washout::tune {
 
@@ -84,41 +83,34 @@ Result optimise(Problem pb, const std::vector<double>& start) {
 
 }  // namespace
 
-std::vector<Knob> quasi_optimum_knobs(const Parameters& base) {
-  auto around = [](double v, double f, double lo_min) {
-    return std::pair{std::max(v / f, lo_min), std::max(v * f, 2 * lo_min)};
-  };
-  const auto [eps_lo, eps_hi] = around(base.eps, 100.0, 1e-9);
-  std::vector<Knob> k = {
-      {"eps", eps_lo, eps_hi, true}, {"T", 1.0, 100.0, true},       {"k", 10.0, 1e8, true},
-      {"K_beta", 0.0, 5.0, false},   {"K_omega", 0.0, 50.0, false},
-  };
-  for (const char* d : {"d_x", "d_y", "d_z"}) {
-    const double v = replay::parameter_value(base, d);
-    k.push_back({d, v / 4, v * 4, true});
+std::vector<Knob> knobs(app::Scope law, const app::Laws& base) {
+  std::vector<Knob> k;
+  for (const app::ParameterEntry& e : app::parameter_table()) {
+    if (!e.tune || !(e.scope == law || e.scope == app::Scope::kCommon)) continue;
+    const app::TuneRange& r = *e.tune;
+    for (int i = 0; i < e.components; ++i) {
+      const std::string name = e.component(i);
+      if (r.factor > 0) {
+        const double v = app::value(base, name);
+        k.push_back({name, std::max(v / r.factor, r.lo), std::max(v * r.factor, 2 * r.lo),
+                     r.log_scale});
+      } else {
+        k.push_back({name, r.lo, r.hi, r.log_scale});
+      }
+    }
   }
-  k.push_back({"attitude_return", 2.0, 60.0, true});
-  k.push_back({"gamma_leak", 2.0, 200.0, true});
-  k.push_back({"tilt_gain_fraction", 0.05, 0.95, false});
   return k;
 }
 
-std::vector<Knob> classical_knobs() {
-  return {{"scale", 0.1, 1.0, false},           {"hp_omega", 0.2, 5.0, true},
-          {"hp_break", 0.01, 1.0, true},        {"tilt_omega", 0.2, 5.0, true},
-          {"tilt_rate_limit", 0.01, 0.2, true}, {"rotation_scale", 0.1, 1.0, false},
-          {"rotation_break", 0.05, 2.0, true}};
+app::Laws apply(app::Laws laws, const std::vector<Knob>& knobs, const std::vector<double>& values) {
+  for (std::size_t i = 0; i < knobs.size(); ++i) app::set_value(laws, knobs[i].name, values[i]);
+  return laws;
 }
 
-Parameters apply(Parameters p, const std::vector<Knob>& knobs, const std::vector<double>& values) {
-  for (std::size_t i = 0; i < knobs.size(); ++i) replay::set_parameter(p, knobs[i].name, values[i]);
-  return p;
-}
-
-ClassicalParameters apply(ClassicalParameters c, const std::vector<Knob>& knobs,
-                          const std::vector<double>& values) {
-  for (std::size_t i = 0; i < knobs.size(); ++i) replay::set_classical(c, knobs[i].name, values[i]);
-  return c;
+std::vector<double> values(const app::Laws& laws, const std::vector<Knob>& knobs) {
+  std::vector<double> v;
+  for (const Knob& k : knobs) v.push_back(app::value(laws, k.name));
+  return v;
 }
 
 double mean_error(const std::function<replay::Summary(const Flight&)>& run,
@@ -160,31 +152,18 @@ std::function<replay::Summary(const Flight&)> classical_run(const ClassicalParam
   };
 }
 
-Result tune_quasi_optimum(const Parameters& base, const std::vector<Knob>& knobs,
-                          const std::vector<Flight>& flights, const Machine& machine,
-                          const Options& options) {
+Result tune(app::Scope law, const app::Laws& base, const std::vector<Knob>& knobs,
+            const std::vector<Flight>& flights, const Machine& machine, const Options& options) {
   Problem pb{knobs,
              [&](const std::vector<double>& v) {
-               return quasi_optimum_error(apply(base, knobs, v), flights, machine, options.threads);
+               const app::Laws laws = apply(base, knobs, v);
+               if (law == app::Scope::kClassical)
+                 return mean_error(classical_run(laws.classical, laws.quasi, machine), flights,
+                                   options.threads);
+               return quasi_optimum_error(laws.quasi, flights, machine, options.threads);
              },
              options};
-  std::vector<double> start;
-  for (const Knob& k : knobs) start.push_back(replay::parameter_value(base, k.name));
-  return optimise(std::move(pb), start);
-}
-
-Result tune_classical(const ClassicalParameters& base, const Parameters& index,
-                      const std::vector<Knob>& knobs, const std::vector<Flight>& flights,
-                      const Machine& machine, const Options& options) {
-  Problem pb{knobs,
-             [&](const std::vector<double>& v) {
-               return mean_error(classical_run(apply(base, knobs, v), index, machine), flights,
-                                 options.threads);
-             },
-             options};
-  std::vector<double> start;
-  for (const Knob& k : knobs) start.push_back(replay::classical_value(base, k.name));
-  return optimise(std::move(pb), start);
+  return optimise(std::move(pb), values(base, knobs));
 }
 
 }  // namespace washout::tune

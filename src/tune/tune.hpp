@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "parameter_table.hpp"
 #include "replay.hpp"
 
 namespace washout::tune {
@@ -22,21 +23,18 @@ struct Flight {
   double h = 0;
 };
 
-/// A tuned parameter: its name (as the replay's option and the preset file write it),
-/// its bounds, and whether it is searched in log scale.
+/// A tuned parameter: its name in the parameter table (a component's, for a vector), its
+/// bounds in the table's unit, and whether it is searched in log scale.
 struct Knob {
   std::string name;
   double lo, hi;
   bool log_scale;
 };
 
-/// The quasi-optimum's knobs: eps, T, k, K_beta, K_omega, d_x, d_y, d_z and the
-/// stabilising options attitude_return, gamma_leak and tilt_gain_fraction, with bounds
-/// around `base` (docs/perception.md lists them).
-[[nodiscard]] std::vector<Knob> quasi_optimum_knobs(const Parameters& base);
-/// The classical washout's: scale, hp_omega, hp_break, tilt_omega, tilt_rate_limit,
-/// rotation_scale, rotation_break.
-[[nodiscard]] std::vector<Knob> classical_knobs();
+/// The knobs of a law: every entry of the parameter table of that law (or of both) with a
+/// tune range (parameter_table.hpp; docs/parameters.md lists them), ranges relative to
+/// the base value taken around `base`.
+[[nodiscard]] std::vector<Knob> knobs(app::Scope law, const app::Laws& base);
 
 struct Options {
   int evaluations = 150;  ///< objective evaluations (each replays every tuning flight)
@@ -52,21 +50,18 @@ struct Result {
   std::string stop;  ///< NLopt's reason
 };
 
-/// The quasi-optimum: tunes `knobs` of `base` on `flights` under `machine`.
-[[nodiscard]] Result tune_quasi_optimum(const Parameters& base, const std::vector<Knob>& knobs,
-                                        const std::vector<Flight>& flights, const Machine& machine,
-                                        const Options& options);
-/// The classical washout (with `index` for the heading and g, as replay takes them).
-[[nodiscard]] Result tune_classical(const ClassicalParameters& base, const Parameters& index,
-                                    const std::vector<Knob>& knobs,
-                                    const std::vector<Flight>& flights, const Machine& machine,
-                                    const Options& options);
+/// Tunes `knobs` of `base`'s law `law` (the quasi-optimum or the classical, whose index
+/// weights, heading and g are base.quasi's) on `flights` under `machine`.
+[[nodiscard]] Result tune(app::Scope law, const app::Laws& base, const std::vector<Knob>& knobs,
+                          const std::vector<Flight>& flights, const Machine& machine,
+                          const Options& options);
 
-/// The parameters with the knobs set.
-[[nodiscard]] Parameters apply(Parameters p, const std::vector<Knob>& knobs,
-                               const std::vector<double>& values);
-[[nodiscard]] ClassicalParameters apply(ClassicalParameters c, const std::vector<Knob>& knobs,
-                                        const std::vector<double>& values);
+/// The laws with the knobs set (values in the table's units).  Throws app::OptionError
+/// for a value out of its parameter's bounds.
+[[nodiscard]] app::Laws apply(app::Laws laws, const std::vector<Knob>& knobs,
+                              const std::vector<double>& values);
+/// The knobs' values in `laws`.
+[[nodiscard]] std::vector<double> values(const app::Laws& laws, const std::vector<Knob>& knobs);
 
 /// One flight's replay of the classical washout (h set to the flight's) on the machine:
 /// what the tuner evaluates, and what a report on other flights runs.

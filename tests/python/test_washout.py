@@ -116,7 +116,7 @@ def test_columns_are_views_of_one_array():
 def test_pipeline_steps_as_the_replay():
     s = samples(os.path.join(DATA, "landing.csv"))
     ref = washout.replay(s, preset="landing-case2-stable", machine="report-gantry")
-    pipe = washout.Pipeline("landing-case2-stable", "report-gantry", h=s[1, 0] - s[0, 0])
+    pipe = washout.Pipeline(preset="landing-case2-stable", machine="report-gantry", h=s[1, 0] - s[0, 0])
     pipe.engage(s[0, 1:])
     for k in range(len(s)):
         cmd = pipe.step(s[k, 1:])
@@ -128,3 +128,45 @@ def test_pipeline_steps_as_the_replay():
         pipe.idle()
     with pytest.raises(ValueError, match="parked"):
         pipe.step(s[0, 1:])
+
+
+def test_every_parameter_is_the_clis_and_round_trips_through_a_preset_file(tmp_path):
+    """Each entry of the parameter table (washout.parameters(), docs/parameters.md): its
+    example value given as a Python keyword, as the CLI's option and, for a law's parameter,
+    in a preset file gives the same replay, to the last digit; and the value changes the
+    replay (the entry lands somewhere).  Classical entries run the classical washout."""
+    # The first 25 s of the steep turn (its heading changes: the heading stage acts).
+    turn = flight_path("jsbsim/steep-turn.jsbsim.csv", tmp_path)
+    path = str(tmp_path / "turn-25s.csv")
+    with open(turn) as f, open(path, "w") as out:
+        out.writelines(line for i, line in zip(range(3002), f))
+    s = samples(path)
+    assert len(s) == 3000
+    step = s[1, 0] - s[0, 0]
+    base = dict(preset="landing-case2-T10", machine="hexapod-generic", heading="washout")
+    entries = washout.parameters()
+    assert {e["name"] for e in entries} >= {"T", "eps", "k", "k_beta", "d", "heading",
+                                            "classical_scale", "machine", "h"}
+
+    def cli_options(kwargs):
+        return [x for k, v in kwargs.items() for x in ("--" + k.replace("_", "-"), str(v))]
+
+    for e in entries:
+        name, example, vector = e["name"], e["example"], len(e["components"]) == 3
+        full = dict(base, algorithm="classical") if name.startswith("classical_") else dict(base)
+        kwargs = {k: v for k, v in full.items() if k != name}
+        value = example if e["words"] else float(example)
+        py = washout.replay(s, **kwargs, **{name: [value] * 3 if vector else value})
+        same(py, cli(path, *cli_options(kwargs), e["option"],
+                     ",".join([example] * 3) if vector else example))
+        if name not in ("preset", "machine", "algorithm", "h"):
+            preset = tmp_path / (name + ".json")
+            preset.write_text(json.dumps({
+                "algorithm": kwargs.get("algorithm", "quasi-optimum"), "preset": base["preset"],
+                "parameters": {c: value for c in e["components"]}}))
+            in_file = {k: v for k, v in kwargs.items() if k != "preset"}
+            same(py, cli(path, *cli_options(in_file), "--preset-file", str(preset)))
+        if name == "h":
+            assert float(example) != step
+        ref = washout.replay(s, **full)
+        assert any(not np.array_equal(py[c], ref[c], equal_nan=True) for c in py), name

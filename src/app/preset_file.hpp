@@ -1,0 +1,34 @@
+#pragma once
+/// @file preset_file.hpp
+/// A preset file: a base preset and parameter values over it, for either washout, as
+/// `washout tune` writes it and `washout replay --preset-file` reads it (JSON):
+///   {"algorithm": "quasi-optimum" | "classical", "preset": NAME,
+///    "parameters": {NAME: VALUE, …}, "tuned": {…how it was made…}}
+/// The names are the parameter table's (parameter_table.hpp; a vector's components: d_x,
+/// d_y, d_z), of the algorithm's law or of both laws, each in the table's unit; a word
+/// (heading, mode) is a string.
+
+#include <iosfwd>
+#include <string>
+
+#include "parameter_table.hpp"
+
+namespace washout::app {
+
+struct PresetFile {
+  std::string algorithm = "quasi-optimum";
+  std::string preset;  ///< the base preset's name
+  Choices parameters;  ///< numbers and words, in the table's units
+  std::string tuned_json = "{}";  ///< provenance, a JSON object, written as is
+};
+
+/// Reads a preset file.  Throws OptionError ("--preset-file") naming the file and what
+/// is wrong: unreadable, not JSON, an unknown algorithm or parameter name, a value out of
+/// the parameter's bounds or of the wrong type.
+[[nodiscard]] PresetFile read_preset_file(const std::string& path);
+void write_preset_file(std::ostream& os, const PresetFile& f);
+
+/// The file's preset (if none is chosen) and values under `c`: what `c` holds wins.
+void fill_choices(const PresetFile& f, Choices& c);
+
+}  // namespace washout::app

@@ -1,0 +1,183 @@
+// washout judge [--out DIR] [--data DIR] [--threads N] [--no-figures]
+// Every washout and the offline optimum on every task and JSBSim flight, both machines.
+
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "command.hpp"
+#include "csv.hpp"
+#include "judge.hpp"
+#include "options.hpp"
+#include "parallel.hpp"
+
+namespace washout::cli {
+
+namespace {
+
+// Every washout and the optimum on every task and JSBSim flight, on both built-in
+// machines (judge.hpp): judge.csv, judge.md (the table of docs/comparison.md), perceived
+// motion figures, and the OMCT of the best quasi-optimum and the best classical.
+int cmd_judge(const std::string& out_dir, std::string data_dir, unsigned threads, bool figures) {
+  // Without --data: ./data if it holds the tasks, else the installed data.
+  if (data_dir.empty()) data_dir = fs::exists("data/tracking.csv") ? "data" : WASHOUT_DATA_DIR;
+  if (!fs::exists(fs::path(data_dir) / "tracking.csv"))
+    throw CLI::ValidationError("--data", data_dir + " has no tracking.csv (not a data folder)");
+  const std::vector<std::string> files = washout::judge::flights(data_dir);
+  struct Case {
+    std::string file;
+    washout::Machine machine;
+  };
+  std::vector<Case> cases;
+  for (const std::string& f : files)
+    for (const washout::Machine& m : washout::builtin_machines()) cases.push_back({f, m});
+  std::vector<washout::judge::Verdict> verdicts(cases.size());
+  std::vector<double> steps(cases.size());
+  std::atomic<std::size_t> done{0};
+  const auto start = std::chrono::steady_clock::now();
+  washout::app::parallel_for(cases.size(), threads, [&](std::size_t i) {
+    const washout::tune::Flight f = washout::judge::load_flight(data_dir, cases[i].file);
+    steps[i] = f.h;
+    verdicts[i] = washout::judge::judge(f, cases[i].machine, data_dir, {}, figures);
+    std::fprintf(stderr, "\rjudge: %zu of %zu flights and machines", ++done, cases.size());
+  });
+  std::fprintf(stderr, "\n");
+  fs::create_directories(out_dir);
+  // The table: normalised score per washout (E in parentheses), E_fixed and E_opt.
+  const char* columns[] = {"report row", "stabilised row", "tuned quasi-optimum", "classical",
+                           "tuned classical"};
+  std::ostringstream md;
+  md << "| flight | machine | E_fixed | E_opt (optimiser time) |";
+  for (const char* c : columns) md << ' ' << c << " |";
+  md << "\n|---|---|---|---|---|---|---|---|---|\n";
+  washout::io::AtomicFile csv((fs::path(out_dir) / "judge.csv").string());
+  csv.stream() << "flight,machine,washout,E,E_fixed,E_opt,normalised_score\n";
+  std::map<std::string, std::pair<double, int>> mean;  // by column: Σ score, count
+  for (const washout::judge::Verdict& v : verdicts) {
+    char head[160];
+    std::snprintf(head, sizeof head, "| %s | %s | %.3f | %.3f (%.0f s) |", v.flight.c_str(),
+                  v.machine.c_str(), v.E_fixed, v.E_opt, v.optimum.seconds);
+    md << head;
+    csv.stream() << v.flight << ',' << v.machine << ",optimum," << v.E_opt << ',' << v.E_fixed
+                 << ',' << v.E_opt << ",0\n";
+    for (std::size_t k = 0; k < v.scores.size(); ++k) {
+      const washout::judge::Score& sc = v.scores[k];
+      char cell[96];
+      if (sc.normalised) {
+        std::snprintf(cell, sizeof cell, " %.2f (%.3f) |", *sc.normalised, sc.E);
+        mean[columns[k]].first += *sc.normalised;
+        ++mean[columns[k]].second;
+      } else {
+        std::snprintf(cell, sizeof cell, " – (%.3f) |", sc.E);
+      }
+      md << cell;
+      csv.stream() << v.flight << ',' << v.machine << ",\"" << sc.name << "\"," << sc.E << ','
+                   << v.E_fixed << ',' << v.E_opt << ',';
+      if (sc.normalised) csv.stream() << *sc.normalised;
+      csv.stream() << '\n';
+    }
+    md << '\n';
+  }
+  csv.commit();
+  md << "| **mean** | | | |";
+  for (const char* c : columns) {
+    char cell[48];
+    std::snprintf(cell, sizeof cell, " **%.2f** |", mean[c].first / mean[c].second);
+    md << cell;
+  }
+  md << '\n';
+  {
+    washout::io::AtomicFile f((fs::path(out_dir) / "judge.md").string());
+    f.stream() << md.str();
+    f.commit();
+  }
+  std::printf("%s", md.str().c_str());
+  std::printf("%zu flights x machines in %.0f s; wrote %s/judge.csv, judge.md\n", cases.size(),
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
+              out_dir.c_str());
+  if (!figures) return 0;
+  // The best of each algorithm by its mean normalised score, for the figures and the OMCT.
+  auto best_of = [&](std::size_t from, std::size_t to) {
+    std::size_t best = from;
+    for (std::size_t k = from; k < to; ++k)
+      if (mean[columns[k]].first < mean[columns[best]].first) best = k;
+    return best;
+  };
+  const std::size_t best_q = best_of(0, 3), best_c = best_of(3, 5);
+  const fs::path tmp = fs::temp_directory_path() / ("washout-judge-" + std::to_string(::getpid()));
+  fs::create_directories(tmp);
+  for (std::size_t i = 0; i < verdicts.size(); ++i) {
+    const washout::judge::Verdict& v = verdicts[i];
+    std::string stem = fs::path(v.flight).filename().string();
+    stem = stem.substr(0, stem.find('.')) + "-" + v.machine;
+    const fs::path data = tmp / (stem + ".csv");
+    std::ofstream o(data);
+    o << "t";
+    for (const char* who : {"aircraft", "optimum", columns[best_q], columns[best_c]})
+      for (const char* ch : washout::PerceivedError::kChannels) o << ',' << who << ':' << ch;
+    o << '\n';
+    const auto& rows = v.perceived;
+    for (std::size_t k = 0; k < rows[0].size(); ++k) {
+      o << static_cast<double>(k) * steps[i];
+      for (double x : rows[0][k].aircraft) o << ',' << x;
+      for (const auto* r : {&rows[0][k], &rows[1 + best_q][k], &rows[1 + best_c][k]})
+        for (double x : r->cab) o << ',' << x;
+      o << '\n';
+    }
+    o.close();
+    if (run_plotter("plot_perceived.py",
+                    {data.string(), (fs::path(out_dir) / (stem + ".png")).string(), "--title",
+                     v.flight + " on " + v.machine}) != 0) {
+      std::fprintf(stderr, "washout: the plots failed (needs /usr/bin/python3 with matplotlib)\n");
+      return 1;
+    }
+  }
+  fs::remove_all(tmp);
+  // OMCT of the best of each, on hexapod-generic, with the generic report row.
+  const washout::Machine hexapod = washout::hexapod_generic();
+  const auto generic = washout::judge::contestants("landing-case2-T2", 0.01, data_dir);
+  for (std::size_t k : {best_q, best_c}) {
+    const washout::judge::Contestant& c = generic[k];
+    const auto results = washout::replay::omct(
+        [&] { return washout::judge::session(c, 0.01, hexapod); }, 0.01, Parameters{}.g);
+    const fs::path dir = fs::path(out_dir) / ("omct-" + c.algorithm);
+    const std::string omct_csv = write_omct(results, dir);
+    if (run_plotter("plot_omct.py",
+                    {omct_csv, dir.string(), "--label", c.name + ", hexapod-generic"}) != 0)
+      return 1;
+    std::printf("OMCT of %s on hexapod-generic: %s\n", c.name.c_str(), dir.c_str());
+  }
+  return 0;
+}
+
+class Judge : public Command {
+ public:
+  CLI::App* add(CLI::App& app) override {
+    CLI::App* c = app.add_subcommand(
+        "judge", "every washout and the optimum on every task and JSBSim flight, both machines");
+    c->add_option("--out", out_, "output folder (judge.csv, judge.md, figures)");
+    c->add_option("--data", data_,
+                  "the data folder (tracking.csv …, jsbsim/*.jsbsim.csv; default ./data if "
+                  "there, else the installed one)");
+    c->add_option("--threads", threads_, "worker threads (default: all cores)");
+    c->add_flag("--no-figures", no_figures_, "skip the figures and the OMCT");
+    return c;
+  }
+  int run() override { return cmd_judge(out_, data_, threads_, !no_figures_); }
+
+ private:
+  std::string out_ = "judge", data_;
+  unsigned threads_ = 0;
+  bool no_figures_ = false;
+};
+
+}  // namespace
+
+std::unique_ptr<Command> judge_command() { return std::make_unique<Judge>(); }
+
+}  // namespace washout::cli

@@ -1,0 +1,99 @@
+// washout presets | machines [--write DIR] | parameters [--markdown]
+// What there is to choose from: the report's presets, the built-in machines, the parameter
+// table.
+
+#include <cmath>
+#include <cstdio>
+
+#include "command.hpp"
+#include "csv.hpp"
+#include "machine_file.hpp"
+#include "options.hpp"
+
+namespace washout::cli {
+
+namespace {
+
+int cmd_machines(const std::string& write_dir) {
+  const double deg = 180.0 / M_PI;
+  for (const washout::Machine& m : washout::builtin_machines()) {
+    std::printf("%-16s %-8s ", m.name.c_str(), std::string(washout::to_string(m.kind)).c_str());
+    if (m.kind == washout::MachineKind::kGantry) {
+      const auto& a = m.gantry.axes;
+      std::printf("x,y,z ±%g ft ±%g ft/s ±%g ft/s^2; gimbals ±%g deg ±%g deg/s ±%g deg/s^2",
+                  a[0].position, a[0].velocity, a[0].acceleration, a[3].position * deg,
+                  a[3].velocity * deg, a[3].acceleration * deg);
+    } else {
+      std::printf("legs %.3f-%.3f ft, %g ft/s, %g ft/s^2; angles ±%g deg", m.hexapod.leg_min,
+                  m.hexapod.leg_max, m.hexapod.leg_velocity, m.hexapod.leg_acceleration,
+                  m.hexapod.angle_max * deg);
+    }
+    std::printf("; head at %g, %g, %g ft\n    source: %s\n", m.head_offset.x(), m.head_offset.y(),
+                m.head_offset.z(), m.source.c_str());
+    if (!write_dir.empty()) {
+      fs::create_directories(write_dir);
+      washout::io::AtomicFile f((fs::path(write_dir) / (m.name + ".json")).string());
+      washout::machine_file::write(f.stream(), m);
+      f.commit();
+    }
+  }
+  return 0;
+}
+
+int cmd_presets() {
+  std::printf("%-22s %-6s %8s %12s %10s %6s %6s %8s %5s %5s %5s\n", "name", "fig", "T", "eps", "k",
+              "K_b", "K_w", "bmax^2", "d_x", "d_y", "d_z");
+  auto row = [](const Preset& p) {
+    std::printf("%-22s %-6s %8g %12g %10g %6g %6g %8g %5g %5g %5g\n", p.name().c_str(),
+                std::string(p.figure).c_str(), p.T, p.eps, p.k, p.K_beta, p.K_omega, p.beta_max_sq,
+                p.d_x, p.d_y, p.d_z);
+  };
+  for (const Preset& p : washout::kPresets) row(p);
+  std::printf(
+      "stabilised (the row of fig with eps refitted, the yaw washout and the options of "
+      "docs/errata.md items 23-26):\n");
+  for (const Preset& p : washout::kStablePresets) row(p);
+  return 0;
+}
+
+class Presets : public Command {
+ public:
+  CLI::App* add(CLI::App& app) override {
+    return app.add_subcommand("presets", "list the 26 parameter rows of Tables 3.2-3.4");
+  }
+  int run() override { return cmd_presets(); }
+};
+
+class Machines : public Command {
+ public:
+  CLI::App* add(CLI::App& app) override {
+    CLI::App* c = app.add_subcommand("machines", "list the built-in machines");
+    c->add_option("--write", dir_, "also write each as a machine file into DIR");
+    return c;
+  }
+  int run() override { return cmd_machines(dir_); }
+
+ private:
+  std::string dir_;
+};
+
+// The parameter table (parameter_table.hpp): what docs/parameters.md shows.
+class ParameterTable : public Command {
+ public:
+  CLI::App* add(CLI::App& app) override {
+    return app.add_subcommand(
+        "parameters", "the parameter table: every option, preset-file key and Python keyword");
+  }
+  int run() override {
+    std::printf("%s", app::parameter_table_markdown().c_str());
+    return 0;
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<Command> presets_command() { return std::make_unique<Presets>(); }
+std::unique_ptr<Command> machines_command() { return std::make_unique<Machines>(); }
+std::unique_ptr<Command> parameters_command() { return std::make_unique<ParameterTable>(); }
+
+}  // namespace washout::cli

@@ -1,0 +1,136 @@
+// washout report [--out DIR] [--data DIR] [--limit FT] [--no-figures] [--only PRESET]
+//                [--machine NAME|FILE]
+// The report's 26 rows on its three tasks: a CSV and a figure per preset, summary.md/.csv.
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <sstream>
+
+#include "command.hpp"
+#include "csv.hpp"
+#include "options.hpp"
+
+namespace washout::cli {
+
+namespace {
+
+class Report : public Command {
+ public:
+  CLI::App* add(CLI::App& app) override {
+    CLI::App* c = app.add_subcommand("report", "all 26 presets on the three trajectories");
+    c->add_option("--out", out_dir_, "output folder (default: report)");
+    c->add_option("--data", data_dir_, "folder with tracking.csv, landing.csv, pullup.csv");
+    c->add_option("--limit", limit_, "travel limit for the table and the eps fit, ft (default 10)")
+        ->check(CLI::PositiveNumber);
+    c->add_flag("--no-figures", no_figures_, "skip the figures");
+    add_parameter_option(*c, choices_, *app::find_parameter("machine"));
+    c->add_option("--only", only_, "one preset only")->check([](const std::string& name) {
+      return find_preset(name) ? std::string() : "unknown preset '" + name + "'";
+    });
+    return c;
+  }
+
+  int run() override {
+    const std::optional<Machine> machine = load_machine(choices_.machine());
+    const auto start = std::chrono::steady_clock::now();
+    const std::string data_dir = data_folder(data_dir_);
+    fs::create_directories(out_dir_);
+    std::map<std::string, std::vector<replay::Frame>> trajectories;
+    std::map<std::string, double> steps;
+    for (const char* task : {"tracking", "landing", "pullup"}) {
+      double step = 0;
+      const std::string path = (fs::path(data_dir) / (std::string(task) + ".csv")).string();
+      trajectories[task] = replay::load_frames(path, std::nullopt, &step);
+      steps[task] = step;
+    }
+    std::ostringstream md, csv;
+    md << (machine ? "Machine: " + machine->name +
+                         " (the commands are faded in and limited; the ε fit is the law's, "
+                         "unlimited)."
+                   : std::string("No machine: the report's law, its commands unlimited."))
+       << "\n\n| preset | fig | peak x, y, z (ft) | d (ft) | within ±" << limit_
+       << " ft | RMS β err x, y, z (ft/s²) | RMS ω err x, y, z (rad/s) | S | ε fitted to "
+       << limit_
+       << " ft | peak x, y, z at fitted ε | RMS β err at fitted ε | limited | perceived error "
+          "(fixed cab) |\n"
+       << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+    csv << "preset,task,case,T,figure,eps,peak_x,peak_y,peak_z,d_x,d_y,d_z,within_limit,"
+           "rms_beta_x,rms_beta_y,rms_beta_z,rms_omega_x,rms_omega_y,rms_omega_z,S,S_incomplete,"
+           "eps_fitted,fit_peak_x,fit_peak_y,fit_peak_z,fit_rms_beta_x,fit_rms_beta_y,fit_rms_"
+           "beta_z,limited_fraction,perceived_error,perceived_error_fixed\n";
+    std::size_t i = 0;
+    const std::size_t total = only_.empty() ? kPresets.size() : 1;
+    for (const Preset& preset : kPresets) {
+      if (!only_.empty() && preset.name() != only_) continue;
+      ++i;
+      const std::string task(preset.task);
+      const auto& frames = trajectories[task];
+      const Parameters p = preset.parameters(steps[task]);
+      const std::string name = preset.name();
+      io::AtomicFile out((fs::path(out_dir_) / (name + ".csv")).string());
+      const auto s = replay::replay(frames, p, &out.stream(), machine);
+      out.commit();
+      const auto fit = replay::fit_eps(frames, p, limit_);
+      std::fprintf(stderr, "[%2zu/%zu] %-22s peak %.2f ft%s\n", i, total, name.c_str(),
+                   s.peak_excursion(), fit ? "" : " (no eps fits)");
+      char buf[512];
+      std::snprintf(buf, sizeof buf,
+                    "| %s | %s | %s | %g, %g, %g | %s | %s | %s | %.4g | %s | %s | %s | %s | "
+                    "%.3f (%.3f) |\n",
+                    name.c_str(), std::string(preset.figure).c_str(), f3(s.peak, 2).c_str(),
+                    p.d_x, p.d_y, p.d_z, s.peak_excursion() <= limit_ ? "yes" : "no",
+                    f3(s.rms_beta, 3).c_str(), f3(s.rms_omega, 4).c_str(), s.S,
+                    fit ? io::format_double(fit->eps).c_str() : "none",
+                    fit ? f3(fit->summary.peak, 2).c_str() : "",
+                    fit ? f3(fit->summary.rms_beta, 3).c_str() : "",
+                    machine ? (std::to_string(s.limited_rows) + " rows").c_str() : "no machine",
+                    s.perceived.total, s.perceived_fixed.total);
+      md << buf;
+      csv << name << ',' << task << ',' << preset.case_no << ',' << preset.T << ','
+          << preset.figure << ',' << p.eps;
+      for (double v : {s.peak.x(), s.peak.y(), s.peak.z(), p.d_x, p.d_y, p.d_z}) csv << ',' << v;
+      csv << ',' << (s.peak_excursion() <= limit_ ? 1 : 0);
+      for (double v : {s.rms_beta.x(), s.rms_beta.y(), s.rms_beta.z(), s.rms_omega.x(),
+                       s.rms_omega.y(), s.rms_omega.z(), s.S})
+        csv << ',' << v;
+      csv << ',' << s.S_incomplete << ',' << (fit ? fit->eps : NAN);
+      for (int a = 0; a < 3; ++a) csv << ',' << (fit ? fit->summary.peak[a] : NAN);
+      for (int a = 0; a < 3; ++a) csv << ',' << (fit ? fit->summary.rms_beta[a] : NAN);
+      csv << ',' << s.limited_fraction() << ',' << s.perceived.total << ','
+          << s.perceived_fixed.total << '\n';
+    }
+    {
+      io::AtomicFile f((fs::path(out_dir_) / "summary.md").string());
+      f.stream() << md.str();
+      f.commit();
+      io::AtomicFile c((fs::path(out_dir_) / "summary.csv").string());
+      c.stream() << csv.str();
+      c.commit();
+    }
+    std::fprintf(stderr,
+                 "%zu replays and eps fits in %.2f s; summary in %s/summary.md and summary.csv\n",
+                 total, seconds_since(start), out_dir_.c_str());
+    if (no_figures_) return 0;
+    std::fprintf(stderr, "plotting %zu figures...\n", total);
+    if (run_plotter("plot_replays.py", {"--report", out_dir_}) != 0) {
+      std::fprintf(stderr,
+                   "washout: plotting failed (needs python3-matplotlib for /usr/bin/python3)\n");
+      return 1;
+    }
+    return 0;
+  }
+
+ private:
+  std::string out_dir_ = "report", data_dir_ = "data", only_;
+  double limit_ = 10.0;
+  bool no_figures_ = false;
+  app::Choices choices_;
+};
+
+}  // namespace
+
+std::unique_ptr<Command> report_command() { return std::make_unique<Report>(); }
+
+}  // namespace washout::cli

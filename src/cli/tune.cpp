@@ -1,0 +1,125 @@
+// washout tune INPUT... --machine NAME|FILE --preset NAME -o PRESET.json [--hold-out F...]
+//              [--evaluations N] [--threads N] [the parameter table's options]
+// Tunes a washout against the referee on some flights, reports on others, writes a preset
+// file (src/tune).
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+
+#include "command.hpp"
+#include "csv.hpp"
+#include "options.hpp"
+#include "tune.hpp"
+
+namespace washout::cli {
+
+namespace {
+
+class Tune : public Command {
+ public:
+  CLI::App* add(CLI::App& app) override {
+    CLI::App* c = app.add_subcommand(
+        "tune", "tune a washout against the referee on some flights, report on others");
+    c->add_option("INPUT", inputs_, "flights to tune on")->required();
+    c->add_option("--hold-out", hold_out_, "flights to report on, not tuned on");
+    c->add_option("-o,--output", output_, "the preset file written")->required();
+    c->add_option("--evaluations", evaluations_, "objective evaluations (default 150)")
+        ->check(CLI::PositiveNumber);
+    c->add_option("--threads", threads_, "worker threads (default: all cores)");
+    add_format_option(*c, format_);
+    options_.add_to(*c);
+    return c;
+  }
+
+  int run() override {
+    const Machine machine = options_.required_machine("the washout is tuned for one");
+    const std::string preset = options_.preset();
+    if (preset.empty()) throw CLI::RequiredError("--preset (the base the tuning starts from)");
+    const std::string algorithm = options_.algorithm();
+    const app::Scope law =
+        algorithm == "classical" ? app::Scope::kClassical : app::Scope::kQuasiOptimum;
+    const std::vector<tune::Flight> train = load(inputs_), test = load(hold_out_);
+    const app::Laws base = options_.resolve(train.front().h);
+    tune::Options o;
+    o.evaluations = evaluations_;
+    o.threads = threads_;
+    o.progress = [&](int n, double E, double best) {
+      std::fprintf(stderr, "\revaluation %d/%d: E %.4f, best %.4f   ", n, evaluations_, E, best);
+    };
+    const auto start = std::chrono::steady_clock::now();
+    const std::vector<tune::Knob> knobs = tune::knobs(law, base);
+    const tune::Result r = tune::tune(law, base, knobs, train, machine, o);
+    std::fprintf(stderr, "\n");
+    const double seconds = seconds_since(start);
+    // Mean E on some flights of some laws.
+    auto E = [&](const app::Laws& laws, const std::vector<tune::Flight>& flights) -> double {
+      if (flights.empty()) return NAN;
+      if (law == app::Scope::kClassical)
+        return tune::mean_error(tune::classical_run(laws.classical, laws.quasi, machine), flights,
+                                threads_);
+      return tune::quasi_optimum_error(laws.quasi, flights, machine, threads_);
+    };
+    const app::Laws tuned = tune::apply(base, knobs, r.values);
+    app::PresetFile file;
+    file.algorithm = algorithm;
+    file.preset = preset;
+    for (std::size_t i = 0; i < knobs.size(); ++i) file.parameters.set(knobs[i].name, r.values[i]);
+    const double E_base_train = E(base, train), E_base_test = E(base, test),
+                 E_test = E(tuned, test);
+    auto names = [](const std::vector<tune::Flight>& flights) {
+      nlohmann::json j = nlohmann::json::array();
+      for (const tune::Flight& f : flights) j.push_back(f.name);
+      return j;
+    };
+    auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); };
+    file.tuned_json = nlohmann::json{{"optimiser", "NLopt LN_BOBYQA"},
+                                     {"machine", machine.name},
+                                     {"flights", names(train)},
+                                     {"hold_out", names(test)},
+                                     {"E_base", num(E_base_train)},
+                                     {"E", num(r.E_best)},
+                                     {"E_base_hold_out", num(E_base_test)},
+                                     {"E_hold_out", num(E_test)},
+                                     {"evaluations", r.evaluations},
+                                     {"stop", r.stop}}
+                          .dump();
+    io::AtomicFile f(output_);
+    app::write_preset_file(f.stream(), file);
+    f.commit();
+    std::printf("%s on %s from %s: %d evaluations in %.1f s (%s)\n", algorithm.c_str(),
+                machine.name.c_str(), preset.c_str(), r.evaluations, seconds, r.stop.c_str());
+    std::printf("perceived error E, mean over the %zu tuning flights: %.4f -> %.4f\n",
+                train.size(), E_base_train, r.E_best);
+    if (!test.empty())
+      std::printf("on the %zu held-out flights: %.4f -> %.4f\n", test.size(), E_base_test, E_test);
+    for (std::size_t i = 0; i < knobs.size(); ++i)
+      std::printf("  %-24s %.6g\n", knobs[i].name.c_str(), r.values[i]);
+    std::printf("wrote %s\n", output_.c_str());
+    return 0;
+  }
+
+ private:
+  std::vector<tune::Flight> load(const std::vector<std::string>& paths) const {
+    std::vector<tune::Flight> flights;
+    for (const std::string& path : paths) {
+      tune::Flight f{fs::path(path).filename().string(), {}, 0};
+      f.frames = replay::load_frames(path, options_.step(), &f.h, input_format(format_));
+      flights.push_back(std::move(f));
+    }
+    return flights;
+  }
+
+  std::vector<std::string> inputs_, hold_out_;
+  std::string output_, format_ = "replay";
+  int evaluations_ = 150;
+  unsigned threads_ = 0;
+  ParameterOptions options_;
+};
+
+}  // namespace
+
+std::unique_ptr<Command> tune_command() { return std::make_unique<Tune>(); }
+
+}  // namespace washout::cli
