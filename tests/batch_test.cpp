@@ -243,7 +243,7 @@ TEST(ReplayMany, EachJobIsItsReplay) {
       std::string error;
       Summary one;
       try {
-        one = replay(*jobs[j].frames, jobs[j].p, nullptr, machine);
+        one = replay(*jobs[j].frames, MotionSystem::quasi_optimum(jobs[j].p, machine));
       } catch (const std::exception& e) {
         error = e.what();
       }
@@ -283,7 +283,7 @@ TEST(ReplayMany, EachJobIsItsReplay) {
     for (std::size_t j = 0; j < jobs.size(); ++j) {
       EXPECT_EQ(alone[j].error, many[j].error) << "job " << j;
       if (!alone[j].error.empty()) continue;
-      const Summary one = replay(*jobs[j].frames, jobs[j].p, nullptr, machine);
+      const Summary one = replay(*jobs[j].frames, MotionSystem::quasi_optimum(jobs[j].p, machine));
       EXPECT_EQ(alone[j].summary.perceived.total, one.perceived.total) << "job " << j;
       EXPECT_EQ(alone[j].summary.S, one.S) << "job " << j;
     }

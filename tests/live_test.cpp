@@ -33,15 +33,19 @@ Parameters preset(double h) {
 
 live::SessionFactory factory(const Machine& m) {
   return
-      [m](double h, replay::RowSink* sink) { return replay::Session(preset(h), m, sink, "live"); };
+      [m](double h, replay::RowSink* sink) {
+        return replay::Session(replay::MotionSystem::quasi_optimum(preset(h), m), sink, "live");
+      };
 }
 
 // What `washout replay STREAM --format jsbsim` writes.
 std::string offline_rows(const Machine& m) {
   replay::FrameReader reader(kStream, std::nullopt, replay::InputFormat::kJsbsim);
   std::ostringstream os;
-  (void)replay::replay([&](replay::Frame& f) { return reader.next(f); }, preset(reader.step()), &os,
-                       "offline", m);
+  replay::CsvSink sink(os);
+  replay::Session session(replay::MotionSystem::quasi_optimum(preset(reader.step()), m), &sink,
+                          "offline");
+  (void)replay::replay([&](replay::Frame& f) { return reader.next(f); }, session);
   return os.str();
 }
 
@@ -230,8 +234,9 @@ TEST_P(LiveOnMachine, FlightgearFlightIsTheOfflineReplay) {
   EXPECT_EQ(f.bridge.counts().jumps + f.bridge.counts().garbage, 0U);
   replay::FrameReader reader(file, o.h, replay::InputFormat::kFlightgear);
   std::ostringstream offline;
-  (void)replay::replay([&](replay::Frame& fr) { return reader.next(fr); }, preset(*o.h), &offline,
-                       "offline", m);
+  replay::CsvSink sink(offline);
+  replay::Session session(replay::MotionSystem::quasi_optimum(preset(*o.h), m), &sink, "offline");
+  (void)replay::replay([&](replay::Frame& fr) { return reader.next(fr); }, session);
   EXPECT_TRUE(f.log.str() == offline.str()) << "the log differs from the offline replay";
   // Every step: the log's rows (one per step, the filled ones included), then the park.
   std::vector<Vector6d> q;

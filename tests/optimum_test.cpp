@@ -65,7 +65,7 @@ TEST_P(OptimumOn, TrajectoryIsInsideAndScoredAsTheReplay) {
   o.max_evaluations = 1500;
   const Result r = solve(frames, h, 32.174, m, o);
   EXPECT_LE(r.violation, 0.0);
-  replay::Session session(PlaybackLaw(r.law, h, 32.174), Parameters{}, m, nullptr);
+  replay::Session session(replay::MotionSystem::playback(PlaybackLaw(r.law, h, 32.174), Parameters{}, m));
   std::vector<Vector6d> actuators;
   for (const replay::Frame& f : frames) {
     session.frame(f);

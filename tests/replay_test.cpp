@@ -56,7 +56,8 @@ TEST(Replay, EqualsTheStepperCalledDirectly) {
   ASSERT_EQ(frames.size(), 41u);
   Parameters p = find_preset("landing-case3-T10")->parameters(0.05);
   std::ostringstream out;
-  const Summary s = replay(frames, p, &out);
+  CsvSink sink(out);
+  const Summary s = replay(frames, MotionSystem::quasi_optimum(p), &sink);
   EXPECT_EQ(s.rows, 41u);
 
   Stepperd direct(p);
@@ -161,10 +162,13 @@ TEST(Replay, ScoreOfTheCommandFileIsTheReplaysReferee) {
     for (const Machine& m : {report_gantry(), hexapod_generic()}) {
       for (bool classical : {false, true}) {
         std::ostringstream rows;
+        CsvSink sink(rows);
         ClassicalParameters c;
         c.h = h;
-        const Summary s =
-            classical ? replay_classical(frames, c, p, &rows, m) : replay(frames, p, &rows, m);
+        const Summary s = replay(frames,
+                                 classical ? MotionSystem::classical(c, p, m)
+                                           : MotionSystem::quasi_optimum(p, m),
+                                 &sink);
         const std::string path = write_file("commands.csv", rows.str());
         const Score sc = score(frames, h, p.g, path, m);
         EXPECT_EQ(sc.rows, s.rows);
@@ -213,7 +217,7 @@ TEST(Replay, OmctOfAOneToOneCabIsUnity) {
   p.eps = 0;
   p.gimbal_damping = 0;  // else the gimbal rates are ω/(1 + 0.01²) near level
   const std::optional<Machine> m = report_gantry();
-  const auto results = omct([&] { return Session(p, m, nullptr, "omct"); }, h, p.g);
+  const auto results = omct([&] { return Session(MotionSystem::quasi_optimum(p, m)); }, h, p.g);
   ASSERT_EQ(results.size(), 10U);
   int checked = 0;
   for (const OmctResult& r : results) {
@@ -294,7 +298,7 @@ TEST(Replay, FitEpsFindsTheSmallestEpsWithinTheLimit) {
   ASSERT_TRUE(fit.has_value());
   EXPECT_LE(fit->summary.peak_excursion(), 10.0);
   p.eps = fit->eps * 0.99;
-  EXPECT_GT(replay(frames, p).peak_excursion(), 10.0);
+  EXPECT_GT(replay(frames, MotionSystem::quasi_optimum(p)).peak_excursion(), 10.0);
 }
 
 // What `washout sweep` runs per job: an in-memory replay allocates the same few times
@@ -306,7 +310,7 @@ TEST(Replay, InMemoryReplayAllocatesNothingPerStep) {
   const Parameters p = find_preset("landing-case4-T10")->parameters(0.05);
   auto allocations = [&](const std::vector<Frame>& frames) {
     const long before = test::allocations();
-    const Summary s = replay(frames, p);
+    const Summary s = replay(frames, MotionSystem::quasi_optimum(p));
     EXPECT_EQ(s.rows, frames.size());
     return test::allocations() - before;
   };
@@ -326,7 +330,8 @@ TEST(Replay, YardsticksOnKnownCases) {
   // from rest before the first row, sensed through the cab's attitude λ_k (the previous
   // row's command).
   std::ostringstream csv;
-  const Summary perfect = replay(frames, p, &csv);
+  CsvSink sink(csv);
+  const Summary perfect = replay(frames, MotionSystem::quasi_optimum(p), &sink);
   std::istringstream in(csv.str());
   std::string line;
   std::getline(in, line);
@@ -355,7 +360,7 @@ TEST(Replay, YardsticksOnKnownCases) {
   // ω_c = F(λ) (Δλ/h) with the damped F⁻¹ inside Δλ: equal to ω_A up to δ²/cos²ψ ≈ 1e-4.
   EXPECT_GT(perfect.corr_omega.minCoeff(), 1.0 - 1e-4);
   EXPECT_EQ(perfect.false_omega.sum(), 0);
-  const Summary classical = replay_classical(frames, ClassicalParameters{}, p);
+  const Summary classical = replay(frames, MotionSystem::classical(ClassicalParameters{}, p));
   EXPECT_EQ(classical.rows, frames.size());
   EXPECT_LT(classical.corr_beta.maxCoeff(), 1.0);
   EXPECT_GT(classical.false_beta.sum(), 0);

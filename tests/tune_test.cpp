@@ -44,7 +44,7 @@ TEST(Tune, OneKnobMatchesADirectScan) {
           ClassicalParameters c = base.classical;
           c.scale.setConstant(scale);
           c.h = f.h;
-          return replay::replay_classical(f.frames, c, base.quasi, nullptr, m);
+          return replay::replay(f.frames, replay::MotionSystem::classical(c, base.quasi, m));
         },
         flights, 0);
   };

@@ -59,7 +59,9 @@ int cmd_compare(const std::string& out_dir, std::string data_dir, double limit, 
       Parameters fitted = p;
       fitted.eps = fit->eps;
       washout::io::AtomicFile out((fs::path(out_dir) / (task + "-" + name + ".csv")).string());
-      const auto s = washout::replay::replay(frames, fitted, &out.stream(), machine);
+      washout::replay::CsvSink sink(out.stream());
+      const auto s = washout::replay::replay(
+          frames, washout::replay::MotionSystem::quasi_optimum(fitted, machine), &sink);
       out.commit();
       row(task, name, "eps = " + washout::io::format_double(fit->eps), s);
     }
@@ -71,7 +73,9 @@ int cmd_compare(const std::string& out_dir, std::string data_dir, double limit, 
     c.scale.setConstant(cfit.scale);
     c.hp_omega = cfit.hp_omega;
     washout::io::AtomicFile out((fs::path(out_dir) / (task + "-classical.csv")).string());
-    const auto s = washout::replay::replay_classical(frames, c, index, &out.stream(), machine);
+    washout::replay::CsvSink sink(out.stream());
+    const auto s = washout::replay::replay(
+        frames, washout::replay::MotionSystem::classical(c, index, machine), &sink);
     out.commit();
     char fitted[64];
     std::snprintf(fitted, sizeof fitted, "scale = %.4f, hp ω_n = %.4f", cfit.scale, cfit.hp_omega);

@@ -29,7 +29,8 @@ int cmd_live(const washout::live::Options& options, const washout::live::Endpoin
   // Checked now, at a nominal step, so that a bad option fails before any frame.
   (void)po.resolve(options.h.value_or(1.0 / 120.0));
   auto factory = [&](double h, washout::replay::RowSink* sink) {
-    return washout::replay::make_session(po.resolve(h), algorithm, machine, sink, "live");
+    return replay::Session(replay::MotionSystem::of(po.resolve(h), algorithm, machine), sink,
+                           "live");
   };
   std::ofstream log_file;
   std::optional<washout::replay::CsvSink> log;

@@ -28,9 +28,9 @@ class Omct : public Command {
     const app::Laws laws = options_.resolve(h);
     const std::string algorithm = options_.algorithm();
     const auto start = std::chrono::steady_clock::now();
-    const auto results = replay::omct(
-        [&] { return replay::make_session(laws, algorithm, machine, nullptr, "omct"); }, h,
-        laws.quasi.g);
+    const replay::MotionSystem system = replay::MotionSystem::of(laws, algorithm, machine);
+    const auto results =
+        replay::omct([&] { return replay::Session(system, nullptr, "omct"); }, h, laws.quasi.g);
     const std::string csv = write_omct(results, out_);
     std::printf("%zu tests x %zu frequencies on %s (%s, h %g s) in %.1f s; wrote %s\n",
                 results.size(), replay::omct_frequencies().size(), machine->name.c_str(),

@@ -72,7 +72,7 @@ class Replay : public Command {
     if (output_ == "-") {
       std::ios::sync_with_stdio(false);
       replay::CsvSink sink(std::cout);
-      replay::Session session = replay::make_session(laws, algorithm, machine, &sink, input_);
+      replay::Session session(replay::MotionSystem::of(laws, algorithm, machine), &sink, input_);
       const replay::Summary s = replay::replay(next, session);
       std::cout.flush();
       write_summary(summary_json_, s, optimum_json_);
@@ -82,7 +82,7 @@ class Replay : public Command {
     }
     io::AtomicFile out(output_);
     replay::CsvSink sink(out.stream());
-    replay::Session session = replay::make_session(laws, algorithm, machine, &sink, input_);
+    replay::Session session(replay::MotionSystem::of(laws, algorithm, machine), &sink, input_);
     const replay::Summary s = replay::replay(next, session);
     out.commit();
     write_summary(summary_json_, s, optimum_json_);

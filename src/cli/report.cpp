@@ -70,7 +70,8 @@ class Report : public Command {
       const Parameters p = preset.parameters(steps[task]);
       const std::string name = preset.name();
       io::AtomicFile out((fs::path(out_dir_) / (name + ".csv")).string());
-      const auto s = replay::replay(frames, p, &out.stream(), machine);
+      replay::CsvSink sink(out.stream());
+      const auto s = replay::replay(frames, replay::MotionSystem::quasi_optimum(p, machine), &sink);
       out.commit();
       const auto fit = replay::fit_eps(frames, p, limit_);
       std::fprintf(stderr, "[%2zu/%zu] %-22s peak %.2f ft%s\n", i, total, name.c_str(),

@@ -77,9 +77,9 @@ replay::Session session(const Contestant& c, double h, const Machine& machine) {
   if (c.algorithm == "classical") {
     ClassicalParameters k = c.classical;
     k.h = h;
-    return replay::Session(k, p, machine, nullptr);
+    return replay::Session(replay::MotionSystem::classical(k, p, machine));
   }
-  return replay::Session(p, machine, nullptr);
+  return replay::Session(replay::MotionSystem::quasi_optimum(p, machine));
 }
 
 replay::Summary play(replay::Session& s, const std::vector<replay::Frame>& frames,
@@ -113,7 +113,8 @@ Verdict judge(const tune::Flight& flight, const Machine& machine, const std::str
   v.machine = machine.name;
   const double g = Parameters{}.g;
   v.optimum = optimum::solve(flight.frames, flight.h, g, machine, options);
-  replay::Session opt(PlaybackLaw(v.optimum.law, flight.h, g), Parameters{}, machine, nullptr);
+  replay::Session opt(
+      replay::MotionSystem::playback(PlaybackLaw(v.optimum.law, flight.h, g), Parameters{}, machine));
   auto series = [&]() -> std::vector<PerceivedRow>* {
     if (!perceived) return nullptr;
     v.perceived.emplace_back();

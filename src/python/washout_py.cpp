@@ -136,7 +136,8 @@ py::object replay(const py::array_t<double, py::array::c_style | py::array::forc
   washout::replay::Summary summary;
   try {
     washout::replay::Session session =
-        washout::replay::make_session(laws, algorithm, m, &sink, "samples");
+        washout::replay::Session(washout::replay::MotionSystem::of(laws, algorithm, m), &sink,
+                                 "samples");
     std::size_t k = 0;
     summary = washout::replay::replay(
         [&](washout::replay::Frame& f) {

@@ -284,15 +284,6 @@ void CsvSink::row(const double* values) {
 
 namespace {
 
-std::function<bool(Frame&)> over(const std::vector<Frame>& frames) {
-  auto i = std::make_shared<std::size_t>(0);
-  return [&frames, i](Frame& f) {
-    if (*i == frames.size()) return false;
-    f = frames[(*i)++];
-    return true;
-  };
-}
-
 // Running sums for the correlation of a cab cue with the aircraft's, per axis.
 struct Correlation {
   Vector3d sa = Vector3d::Zero(), sb = Vector3d::Zero(), saa = Vector3d::Zero(),
@@ -496,15 +487,6 @@ class Run final : public Session::Impl {
   std::array<double, 64> values_{};  // one output row (column_names has at most 59)
 };
 
-template <class Law>
-Summary run(Law law, const std::function<bool(Frame&)>& next, const Parameters& p, RowSink* sink,
-            const std::string& source, const std::optional<Machine>& machine) {
-  Run<Law> r(std::move(law), p, sink, source, machine);
-  Frame f;
-  while (next(f)) r.frame(f);
-  return r.finish();
-}
-
 // Up to N jobs of `lanes` (indices into jobs) replayed with their laws in one BatchStepper.
 template <int N>
 void replay_batch(const std::vector<ReplayJob>& jobs, const std::vector<std::size_t>& lanes,
@@ -600,7 +582,8 @@ std::vector<ReplayOutcome> replay_many(const std::vector<ReplayJob>& jobs,
     try {
       if (!item.batched) {
         const ReplayJob& job = jobs[item.jobs[0]];
-        out[item.jobs[0]].summary = replay(*job.frames, job.p, nullptr, machine);
+        out[item.jobs[0]].summary =
+            replay(*job.frames, MotionSystem::quasi_optimum(job.p, machine));
       } else if (width == 8) {
         replay_batch<8>(jobs, item.jobs, machine, out);
       } else if (width == 4) {
@@ -615,23 +598,45 @@ std::vector<ReplayOutcome> replay_many(const std::vector<ReplayJob>& jobs,
   return out;
 }
 
-Session::Session(const Parameters& p, const std::optional<Machine>& machine, RowSink* sink,
-                 std::string source)
-    : impl_(std::make_unique<Run<Stepperd>>(Stepperd(p), p, sink, std::move(source), machine)) {}
-
-Session::Session(const ClassicalParameters& c, Parameters index,
-                 const std::optional<Machine>& machine, RowSink* sink, std::string source) {
-  index.h = c.h;
-  impl_ = std::make_unique<Run<ClassicalStepper>>(ClassicalStepper(c), index, sink,
-                                                  std::move(source), machine);
+MotionSystem MotionSystem::quasi_optimum(const Parameters& p, std::optional<Machine> machine) {
+  return {p, p, std::move(machine)};
 }
 
-Session::Session(PlaybackLaw law, Parameters index, const std::optional<Machine>& machine,
-                 RowSink* sink, std::string source) {
+MotionSystem MotionSystem::classical(const ClassicalParameters& c, Parameters index,
+                                     std::optional<Machine> machine) {
+  index.h = c.h;  // S integrates over the law's step
+  return {c, index, std::move(machine)};
+}
+
+MotionSystem MotionSystem::playback(PlaybackLaw law, Parameters index,
+                                    std::optional<Machine> machine) {
   index.h = law.parameters().h;
   index.g = law.parameters().g;
-  impl_ =
-      std::make_unique<Run<PlaybackLaw>>(std::move(law), index, sink, std::move(source), machine);
+  return {std::move(law), index, std::move(machine)};
+}
+
+MotionSystem MotionSystem::of(const app::Laws& laws, const std::string& algorithm,
+                              std::optional<Machine> machine) {
+  if (algorithm == "classical") return classical(laws.classical, laws.quasi, std::move(machine));
+  return quasi_optimum(laws.quasi, std::move(machine));
+}
+
+Session::Session(const MotionSystem& system, RowSink* sink, std::string source) {
+  std::visit(
+      [&](const auto& law) {
+        using Law = std::decay_t<decltype(law)>;
+        if constexpr (std::is_same_v<Law, Parameters>) {
+          impl_ = std::make_unique<Run<Stepperd>>(Stepperd(law), system.index, sink,
+                                                  std::move(source), system.machine);
+        } else if constexpr (std::is_same_v<Law, ClassicalParameters>) {
+          impl_ = std::make_unique<Run<ClassicalStepper>>(ClassicalStepper(law), system.index,
+                                                          sink, std::move(source), system.machine);
+        } else {
+          impl_ = std::make_unique<Run<PlaybackLaw>>(law, system.index, sink, std::move(source),
+                                                     system.machine);
+        }
+      },
+      system.law);
 }
 
 Session::~Session() = default;
@@ -666,51 +671,16 @@ Summary Session::summary() const {
   return impl_->finish();
 }
 
-Session make_session(const app::Laws& laws, const std::string& algorithm,
-                     const std::optional<Machine>& machine, RowSink* sink, std::string source) {
-  if (algorithm == "classical")
-    return Session(laws.classical, laws.quasi, machine, sink, std::move(source));
-  return Session(laws.quasi, machine, sink, std::move(source));
-}
-
 Summary replay(const std::function<bool(Frame&)>& next, Session& session) {
   Frame f;
   while (next(f)) session.frame(f);
   return session.summary();
 }
 
-Summary replay(const std::function<bool(Frame&)>& next, const Parameters& p, RowSink* sink,
-               const std::string& source, const std::optional<Machine>& machine) {
-  return run(Stepperd(p), next, p, sink, source, machine);
-}
-
-Summary replay(const std::function<bool(Frame&)>& next, const Parameters& p, std::ostream* out,
-               const std::string& source, const std::optional<Machine>& machine) {
-  std::optional<CsvSink> csv;
-  if (out) csv.emplace(*out);
-  return replay(next, p, csv ? &*csv : nullptr, source, machine);
-}
-
-Summary replay_classical(const std::function<bool(Frame&)>& next, const ClassicalParameters& c,
-                         const Parameters& index, RowSink* sink, const std::string& source,
-                         const std::optional<Machine>& machine) {
-  Parameters p = index;
-  p.h = c.h;  // S integrates over the classical's step
-  return run(ClassicalStepper(c), next, p, sink, source, machine);
-}
-
-Summary replay_classical(const std::function<bool(Frame&)>& next, const ClassicalParameters& c,
-                         const Parameters& index, std::ostream* out, const std::string& source,
-                         const std::optional<Machine>& machine) {
-  std::optional<CsvSink> csv;
-  if (out) csv.emplace(*out);
-  return replay_classical(next, c, index, csv ? &*csv : nullptr, source, machine);
-}
-
-Summary replay_classical(const std::vector<Frame>& frames, const ClassicalParameters& c,
-                         const Parameters& index, std::ostream* out,
-                         const std::optional<Machine>& machine) {
-  return replay_classical(over(frames), c, index, out, "input", machine);
+Summary replay(const std::vector<Frame>& frames, const MotionSystem& system, RowSink* sink) {
+  Session session(system, sink);
+  for (const Frame& f : frames) session.frame(f);
+  return session.summary();
 }
 
 namespace {
@@ -872,12 +842,12 @@ ScaleFit fit_classical_scale(const std::vector<Frame>& frames, ClassicalParamete
   // peak growing with x; `set` puts x into c; geometric midpoints if `log_scale`.
   auto bisect = [&](double lo, double hi, const std::function<void(double)>& set, bool log_scale) {
     set(lo);
-    Summary best = replay_classical(frames, c, index);
+    Summary best = replay(frames, MotionSystem::classical(c, index));
     double x_best = lo;
     for (int i = 0; i < 40; ++i) {
       const double mid = log_scale ? std::sqrt(lo * hi) : 0.5 * (lo + hi);
       set(mid);
-      const Summary m = replay_classical(frames, c, index);
+      const Summary m = replay(frames, MotionSystem::classical(c, index));
       if (m.peak_excursion() > limit) {
         hi = mid;
       } else {
@@ -890,7 +860,7 @@ ScaleFit fit_classical_scale(const std::vector<Frame>& frames, ClassicalParamete
     return std::pair{x_best, best};
   };
   c.scale.setConstant(1.0);
-  if (replay_classical(frames, c, index).peak_excursion() > limit) {
+  if (replay(frames, MotionSystem::classical(c, index)).peak_excursion() > limit) {
     const auto [k, s] = bisect(
         1e-6, 1.0, [&](double v) { c.scale.setConstant(v); }, false);
     return {k, c.hp_omega, s};
@@ -903,15 +873,10 @@ ScaleFit fit_classical_scale(const std::vector<Frame>& frames, ClassicalParamete
   return {1.0, 1.0 / inv_w, s};
 }
 
-Summary replay(const std::vector<Frame>& frames, const Parameters& p, std::ostream* out,
-               const std::optional<Machine>& machine) {
-  return replay(over(frames), p, out, "input", machine);
-}
-
 std::optional<EpsFit> fit_eps(const std::vector<Frame>& frames, Parameters p, double limit) {
   auto peak_at = [&](double eps) {
     p.eps = eps;
-    return replay(frames, p);
+    return replay(frames, MotionSystem::quasi_optimum(p));
   };
   double hi = p.eps > 0 ? p.eps : 1e-9;  // within the limit
   Summary s_hi = peak_at(hi);

@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <string>
 #include <utility>
+#include <variant>
 #include <vector>
 #include <washout/washout.hpp>
 
@@ -295,20 +296,37 @@ class CsvSink : public RowSink {
   std::size_t n_ = 0;
 };
 
+/// One motion system, as every front end describes it: the law with its parameters (the
+/// quasi-optimum, the classical washout, or a schedule of poses played: the offline
+/// optimum; the heading stage and gravity are the law's), the index S's weights and d kept
+/// apart from the law's (so that S is comparable whatever the law), and the machine or none
+/// (none: the law's command, unlimited, as in the report).
+struct MotionSystem {
+  std::variant<Parameters, ClassicalParameters, PlaybackLaw> law;
+  Parameters index;  ///< its h and g are the law's
+  std::optional<Machine> machine;
+
+  /// The quasi-optimum with p, its own index.
+  [[nodiscard]] static MotionSystem quasi_optimum(const Parameters& p,
+                                                  std::optional<Machine> machine = std::nullopt);
+  [[nodiscard]] static MotionSystem classical(const ClassicalParameters& c, Parameters index,
+                                              std::optional<Machine> machine = std::nullopt);
+  [[nodiscard]] static MotionSystem playback(PlaybackLaw law, Parameters index,
+                                             std::optional<Machine> machine = std::nullopt);
+  /// The law `algorithm` names, "quasi-optimum" or "classical" (whose index is laws.quasi),
+  /// with app::resolve's laws.
+  [[nodiscard]] static MotionSystem of(const app::Laws& laws, const std::string& algorithm,
+                                       std::optional<Machine> machine = std::nullopt);
+};
+
 /// One replay pushed a frame at a time: the loop `replay` runs, and the live bridge's.
 /// The pipeline is engaged on the first frame (and on the first after it parked) and
 /// stepped on every frame, the engaging one included; each frame's row goes to the sink.
 class Session {
  public:
-  /// The quasi-optimum with parameters p (whose h is the step).
-  Session(const Parameters& p, const std::optional<Machine>& machine, RowSink* sink,
-          std::string source = "input");
-  /// The classical washout; `index` supplies the weights and d of the index S.
-  Session(const ClassicalParameters& c, Parameters index, const std::optional<Machine>& machine,
-          RowSink* sink, std::string source = "input");
-  /// A schedule of poses played (PlaybackLaw: the offline optimum); `index` as above.
-  Session(PlaybackLaw law, Parameters index, const std::optional<Machine>& machine, RowSink* sink,
-          std::string source = "input");
+  /// The running pipeline of `system`: every front end's one builder.
+  explicit Session(const MotionSystem& system, RowSink* sink = nullptr,
+                   std::string source = "input");
   ~Session();
   Session(Session&&) noexcept;
   Session& operator=(Session&&) noexcept;
@@ -332,32 +350,11 @@ class Session {
   std::unique_ptr<Impl> impl_;
 };
 
-/// The session of the law `algorithm` names, "quasi-optimum" or "classical" (whose index
-/// S takes laws.quasi's weights and d), with `laws` (app::resolve's).
-[[nodiscard]] Session make_session(const app::Laws& laws, const std::string& algorithm,
-                                   const std::optional<Machine>& machine, RowSink* sink,
-                                   std::string source = "input");
 /// Every frame `next` gives (false at the end) through `session`; its summary.
 [[nodiscard]] Summary replay(const std::function<bool(Frame&)>& next, Session& session);
-
-/// Replays frames given by `next` (false at the end) with parameters p (whose h is the
-/// step) through the pipeline: engage on the first frame, then step once per frame, the
-/// first included.  Writes one row per frame to `out` if given.  With a machine, the
-/// command is faded in and limited (x_c … are what the machine is sent); without one it
-/// is the law's, unlimited (the report's replays).  Every measure is of the commanded
-/// motion.  Throws ReplayError if a step is refused.
-[[nodiscard]] Summary replay(const std::function<bool(Frame&)>& next, const Parameters& p,
-                             std::ostream* out, const std::string& source = "input",
-                             const std::optional<Machine>& machine = std::nullopt);
-/// The same, the rows to `sink` if given.
-[[nodiscard]] Summary replay(const std::function<bool(Frame&)>& next, const Parameters& p,
-                             RowSink* sink, const std::string& source,
-                             const std::optional<Machine>& machine);
-
-/// Replays an in-memory trajectory.
-[[nodiscard]] Summary replay(const std::vector<Frame>& frames, const Parameters& p,
-                             std::ostream* out = nullptr,
-                             const std::optional<Machine>& machine = std::nullopt);
+/// Every frame of `frames` through `system`, the rows to `sink` if given; its summary.
+[[nodiscard]] Summary replay(const std::vector<Frame>& frames, const MotionSystem& system,
+                             RowSink* sink = nullptr);
 
 /// One of many replays: frames (not owned) and the parameters to replay them with.
 struct ReplayJob {
@@ -380,21 +377,6 @@ struct ReplayOutcome {
 [[nodiscard]] std::vector<ReplayOutcome> replay_many(const std::vector<ReplayJob>& jobs,
                                                      const std::optional<Machine>& machine,
                                                      unsigned threads = 0, int lanes = 0);
-
-/// The same with the classical washout; `index` supplies the weights and d of the
-/// report's index S (so that S is comparable with a quasi-optimum replay).
-[[nodiscard]] Summary replay_classical(const std::function<bool(Frame&)>& next,
-                                       const ClassicalParameters& c, const Parameters& index,
-                                       std::ostream* out, const std::string& source = "input",
-                                       const std::optional<Machine>& machine = std::nullopt);
-[[nodiscard]] Summary replay_classical(const std::function<bool(Frame&)>& next,
-                                       const ClassicalParameters& c, const Parameters& index,
-                                       RowSink* sink, const std::string& source,
-                                       const std::optional<Machine>& machine);
-[[nodiscard]] Summary replay_classical(const std::vector<Frame>& frames,
-                                       const ClassicalParameters& c, const Parameters& index,
-                                       std::ostream* out = nullptr,
-                                       const std::optional<Machine>& machine = std::nullopt);
 
 /// The one classical parameter that makes the peak excursion equal `limit` on the
 /// most-used axis: the scale (the same on every axis) where full scale leaves the limit,

@@ -148,7 +148,7 @@ std::function<replay::Summary(const Flight&)> classical_run(const ClassicalParam
     cf.h = f.h;
     Parameters idx = index;
     idx.h = f.h;
-    return replay::replay_classical(f.frames, cf, idx, nullptr, machine);
+    return replay::replay(f.frames, replay::MotionSystem::classical(cf, idx, machine));
   };
 }
 

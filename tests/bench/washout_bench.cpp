@@ -227,7 +227,8 @@ void BM_ReplayTask(benchmark::State& st) {
   const auto frames = replay::load_frames(
       std::string(WASHOUT_DATA_DIR) + "/" + tasks[st.range(0)] + ".csv", std::nullopt);
   const Parameters p = find_preset(presets[st.range(0)])->parameters();
-  for (auto _ : st) benchmark::DoNotOptimize(replay::replay(frames, p));
+  for (auto _ : st)
+    benchmark::DoNotOptimize(replay::replay(frames, replay::MotionSystem::quasi_optimum(p)));
   st.SetLabel(std::string(tasks[st.range(0)]) + ", " + std::to_string(frames.size()) + " frames");
   st.SetItemsProcessed(static_cast<int64_t>(st.iterations() * frames.size()));
 }
@@ -270,7 +271,8 @@ void BM_CsvWrite(benchmark::State& st) {
   int64_t bytes = 0;
   for (auto _ : st) {
     std::ostringstream os;
-    (void)replay::replay(frames, p, &os);
+    replay::CsvSink sink(os);
+    (void)replay::replay(frames, replay::MotionSystem::quasi_optimum(p), &sink);
     bytes += static_cast<int64_t>(os.tellp());
   }
   st.SetBytesProcessed(bytes);
