@@ -49,7 +49,8 @@ target_link_libraries(washout_app PUBLIC washout::washout Threads::Threads
 washout_add_warnings(washout_app)
 
 # Replays of trajectories through the stepper, their summaries and the eps fit.
-add_library(washout_replay STATIC replay/replay.cpp replay/omct.cpp)
+add_library(washout_replay STATIC replay/frames.cpp replay/session.cpp replay/summary.cpp
+            replay/omct.cpp)
 set_target_properties(washout_replay PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(washout_replay PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/replay)
 target_link_libraries(washout_replay PUBLIC washout::washout washout_io washout_machine_file

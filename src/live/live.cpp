@@ -339,11 +339,7 @@ void Bridge::accept(const Decoded& d, double now) {
     against_ = 0;
   }
   // Frames missing in a gap: the pipeline steps on, the frame that ended it held.
-  for (long k = n - 1; k >= 1; --k) {
-    replay::Frame filled = d.frame;
-    filled.t = d.frame.t - double(k) * *h_;
-    step(filled, NAN);
-  }
+  for (long k = n - 1; k >= 1; --k) step(replay::filled_step(d.frame, k, *h_), NAN);
   step(d.frame, now);
   ++counts_.frames;
 }

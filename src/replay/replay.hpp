@@ -112,6 +112,15 @@ struct JsbsimColumns {
   [[nodiscard]] std::size_t last() const;
 };
 
+/// The rule that fills a gap, for the frame source and the live bridge alike: a frame
+/// `steps` steps after the last stands for that many steps, the steps - 1 before it at its
+/// time minus whole steps h (held: the frame that ended the gap), then itself.
+[[nodiscard]] inline Frame filled_step(const Frame& f, long steps_before, double h) {
+  Frame g = f;
+  g.t -= double(steps_before) * h;
+  return g;
+}
+
 /// The one frame source: an input's frames in order, checked and placed on the step's grid
 /// by the FrameClock rule, whatever they are read from (a file: FrameReader; the Python
 /// module's array).  Time must increase strictly.  Without a step given, the step is the
