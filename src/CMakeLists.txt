@@ -49,8 +49,7 @@ target_link_libraries(washout_app PUBLIC washout::washout Threads::Threads
 washout_add_warnings(washout_app)
 
 # Replays of trajectories through the stepper, their summaries and the eps fit.
-add_library(washout_replay STATIC replay/frames.cpp replay/session.cpp replay/summary.cpp
-            replay/omct.cpp)
+add_library(washout_replay STATIC replay/frames.cpp replay/session.cpp replay/summary.cpp)
 set_target_properties(washout_replay PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(washout_replay PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/replay)
 target_link_libraries(washout_replay PUBLIC washout::washout washout_io washout_machine_file
@@ -59,18 +58,25 @@ washout_add_warnings(washout_replay)
 
 # The live bridge: UDP in from a host, UDP out to the platform (POSIX sockets); the
 # formats controllers read and their wires, UDP and serial ports (live/platform_output.hpp).
-add_library(washout_live STATIC live/live.cpp live/platform_output.cpp live/platform_sink.cpp
+add_library(washout_live STATIC live/live.cpp live/run.cpp live/platform_output.cpp live/platform_sink.cpp
             live/serial_termios2.cpp)
 target_include_directories(washout_live PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/live)
 target_link_libraries(washout_live PUBLIC washout_replay)
 washout_add_warnings(washout_live)
 
 
-# Tuning against the referee (src/tune): NLopt's derivative-free BOBYQA (Debian's
-# libnlopt-cxx-dev, whose nlopt.hpp wraps the C library).
+# The tools that judge a washout (src/judges), over the application layer.
+# The OMCT-style frequency response of the whole motion system.
+add_library(washout_omct STATIC judges/omct.cpp)
+target_include_directories(washout_omct PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/judges)
+target_link_libraries(washout_omct PUBLIC washout_replay)
+washout_add_warnings(washout_omct)
+
+# Tuning against the referee: NLopt's derivative-free BOBYQA (Debian's libnlopt-cxx-dev,
+# whose nlopt.hpp wraps the C library).
 find_package(NLopt CONFIG REQUIRED)
-add_library(washout_tune STATIC tune/tune.cpp)
-target_include_directories(washout_tune PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tune)
+add_library(washout_tune STATIC judges/tune.cpp)
+target_include_directories(washout_tune PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/judges)
 if(TARGET NLopt::nlopt_cxx)
   target_link_libraries(washout_tune PUBLIC washout_replay PRIVATE NLopt::nlopt_cxx)
 else()
@@ -78,14 +84,16 @@ else()
 endif()
 washout_add_warnings(washout_tune)
 
-# The offline optimum (src/optimum): NLopt's L-BFGS on the referee with an exact gradient.
-# The judge (src/optimum/judge): every washout and the optimum on a flight.
-add_library(washout_optimum STATIC optimum/optimum.cpp optimum/judge.cpp)
-target_include_directories(washout_optimum PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/optimum)
+# The offline optimum: NLopt's L-BFGS on the referee with an exact gradient; the judge:
+# every washout and the optimum on a flight.
+add_library(washout_optimum STATIC judges/optimum.cpp judges/judge.cpp)
+target_include_directories(washout_optimum PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/judges)
 if(TARGET NLopt::nlopt_cxx)
-  target_link_libraries(washout_optimum PUBLIC washout_replay washout_tune PRIVATE NLopt::nlopt_cxx)
+  target_link_libraries(washout_optimum PUBLIC washout_replay washout_tune washout_omct
+                        PRIVATE NLopt::nlopt_cxx)
 else()
-  target_link_libraries(washout_optimum PUBLIC washout_replay washout_tune PRIVATE NLopt::nlopt)
+  target_link_libraries(washout_optimum PUBLIC washout_replay washout_tune washout_omct
+                        PRIVATE NLopt::nlopt)
 endif()
 washout_add_warnings(washout_optimum)
 
@@ -94,7 +102,7 @@ add_executable(washout-cli cli/main.cpp cli/options.cpp cli/replay.cpp cli/repor
                cli/optimum.cpp cli/judge.cpp cli/live.cpp cli/convert.cpp cli/lists.cpp)
 set_target_properties(washout-cli PROPERTIES OUTPUT_NAME washout)
 target_link_libraries(washout-cli PRIVATE washout_replay washout_live washout_tune washout_optimum
-                      CLI11::CLI11)
+                      washout_omct CLI11::CLI11)
 target_compile_definitions(washout-cli PRIVATE
   WASHOUT_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools" WASHOUT_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 washout_add_warnings(washout-cli)

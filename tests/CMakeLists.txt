@@ -89,7 +89,7 @@ set_tests_properties(Trajectories.ZeroStepIsRefused PROPERTIES WILL_FAIL TRUE)
 
 # Replays and the command-line tool.
 add_executable(replay_test replay_test.cpp)
-target_link_libraries(replay_test PRIVATE washout_replay GTest::gtest_main)
+target_link_libraries(replay_test PRIVATE washout_replay washout_omct GTest::gtest_main)
 target_compile_definitions(replay_test PRIVATE WASHOUT_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 washout_add_warnings(replay_test)
 gtest_discover_tests(replay_test DISCOVERY_TIMEOUT 60)
@@ -313,7 +313,7 @@ washout_add_data_test(washout_fit_long_test washout_replay LABELS long)
 washout_add_data_test(hosts_test washout_replay)
 washout_add_data_test(tune_test washout_tune LABELS optimiser)
 
-# The offline optimum (src/optimum); against every washout on the whole of every task and
+# The offline optimum (src/judges/optimum); against every washout on the whole of every task and
 # JSBSim flight: optimum_long_test.
 washout_add_data_test(optimum_test washout_optimum LABELS optimiser)
 target_link_libraries(optimum_test PRIVATE washout_tune)

@@ -1,4 +1,4 @@
-// The offline optimum (src/optimum): its gradient against finite differences, its
+// The offline optimum (src/judges/optimum): its gradient against finite differences, its
 // trajectory played through the pipeline (inside the machine's limits from the poses
 // alone, scored as the optimiser scored it), and no washout beating it on the first
 // seconds of the tasks and the real flights (the whole flights: optimum_long_test.cpp).

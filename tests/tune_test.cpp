@@ -1,4 +1,4 @@
-// Tuning against the referee (src/tune): the optimiser against a direct scan of the same
+// Tuning against the referee (src/judges/tune): the optimiser against a direct scan of the same
 // objective, never worse than its start, and the preset file it writes read back.
 
 #include "tune.hpp"

@@ -68,7 +68,7 @@ struct AngleTrig {
 
   AngleTrig() = default;  ///< all angles zero
   /// sin and cos found by argument-dependent lookup as well, so that a Scalar with its
-  /// own (an automatic-differentiation type: src/optimum) evaluates C and F too.
+  /// own (an automatic-differentiation type: src/judges/optimum) evaluates C and F too.
   template <class Angles>
   explicit AngleTrig(const Angles& a) {
     if constexpr (std::is_same_v<Scalar, double>) {

@@ -1,7 +1,7 @@
 #pragma once
 /// @file playback.hpp
 /// A law that plays a schedule of poses computed beforehand (the offline optimum,
-/// src/optimum): step k commands pose k at the pilot's head, for t_k + h.  It runs in the
+/// src/judges/optimum): step k commands pose k at the pilot's head, for t_k + h.  It runs in the
 /// one pipeline like any washout, so the schedule is faded in on engage, passes the
 /// machine's limit stage and parks like every law's command; the schedule itself does
 /// not react (a limited step does not move it: `continue_from` keeps nothing).

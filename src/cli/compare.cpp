@@ -103,7 +103,7 @@ class Compare : public Command {
     c->add_option("--limit", limit_, "travel both are tuned to, ft (default 10)")
         ->check(CLI::PositiveNumber);
     c->add_flag("--no-figures", no_figures_, "skip the figures");
-    add_parameter_option(*c, choices_, *app::find_parameter("machine"));
+    add_machine_option(*c, choices_, /*required=*/false);
     return c;
   }
   int run() override {

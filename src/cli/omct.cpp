@@ -1,5 +1,5 @@
 // washout omct --machine NAME|FILE [the parameter table's options] [--out DIR] [--no-figures]
-// The OMCT-style frequency response of the whole motion system (src/replay/omct.hpp).
+// The OMCT-style frequency response of the whole motion system (src/judges/omct.hpp).
 
 #include <chrono>
 #include <cstdio>

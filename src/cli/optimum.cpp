@@ -84,9 +84,8 @@ class Optimum : public Command {
     c->add_option("INPUT", input_, "the aircraft's flight (as replay reads it)")->required();
     c->add_option("-o,--output", output_, "output CSV (replay's columns)")->required();
     add_format_option(*c, format_);
-    c->add_option("--h", h_, "step, s (as replay --h)")->check(CLI::PositiveNumber);
-    add_parameter_option(*c, choices_, *app::find_parameter("machine"));
-    c->get_option("--machine")->required();
+    add_step_option(*c, choices_);
+    add_machine_option(*c, choices_, /*required=*/true);
     c->add_option("--summary", summary_, "also write the summary as JSON");
     c->add_option("--knot-spacing", options_.knot_spacing,
                   "s between the trajectory's spline knots (default 0.05)")
@@ -97,12 +96,12 @@ class Optimum : public Command {
     return c;
   }
   int run() override {
-    return cmd_optimum(input_, output_, format_, h_, choices_.machine(), summary_, options_);
+    return cmd_optimum(input_, output_, format_, choices_.step(), choices_.machine(), summary_,
+                       options_);
   }
 
  private:
   std::string input_, output_, format_ = "replay", summary_;
-  std::optional<double> h_;
   app::Choices choices_;
   optimum::Options options_;
 };

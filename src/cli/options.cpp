@@ -41,6 +41,16 @@ void add_parameter_option(CLI::App& app, app::Choices& choices, const app::Param
       help(e));
 }
 
+void add_machine_option(CLI::App& app, app::Choices& choices, bool required) {
+  const app::ParameterEntry& e = *app::find_parameter("machine");
+  add_parameter_option(app, choices, e);
+  if (required) app.get_option(e.option())->required();
+}
+
+void add_step_option(CLI::App& app, app::Choices& choices) {
+  add_parameter_option(app, choices, *app::find_parameter("h"));
+}
+
 void ParameterOptions::add_to(CLI::App& app) {
   for (const app::ParameterEntry& e : app::parameter_table()) add_parameter_option(app, choices, e);
   app.add_option("--preset-file", preset_file,

@@ -44,9 +44,12 @@ struct ParameterOptions {
   [[nodiscard]] app::PresetFile file() const;
 };
 
-/// One option of the table by its entry's name, into `choices` (report's and compare's
-/// machine).
+/// One option of the table, into `choices`.
 void add_parameter_option(CLI::App& app, app::Choices& choices, const app::ParameterEntry& e);
+/// The table's machine option alone (report, compare, score, optimum), required or not; and
+/// its step option (score, optimum).
+void add_machine_option(CLI::App& app, app::Choices& choices, bool required);
+void add_step_option(CLI::App& app, app::Choices& choices);
 
 /// --format replay|jsbsim|flightgear: what the input files are.
 void add_format_option(CLI::App& app, std::string& format);

@@ -25,7 +25,7 @@ class Report : public Command {
     c->add_option("--limit", limit_, "travel limit for the table and the eps fit, ft (default 10)")
         ->check(CLI::PositiveNumber);
     c->add_flag("--no-figures", no_figures_, "skip the figures");
-    add_parameter_option(*c, choices_, *app::find_parameter("machine"));
+    add_machine_option(*c, choices_, /*required=*/false);
     c->add_option("--only", only_, "one preset only")->check([](const std::string& name) {
       return find_preset(name) ? std::string() : "unknown preset '" + name + "'";
     });

@@ -54,10 +54,8 @@ class Score : public Command {
     c->add_option("COMMANDS", commands_, "the commands: t, x_c ... psi_c (replay's output)")
         ->required();
     add_format_option(*c, format_);
-    c->add_option("--h", h_, "the step the commands were made at, s (as replay --h)")
-        ->check(CLI::PositiveNumber);
-    add_parameter_option(*c, choices_, *app::find_parameter("machine"));
-    c->get_option("--machine")->required();
+    add_step_option(*c, choices_);  // the step the commands were made at
+    add_machine_option(*c, choices_, /*required=*/true);
     c->add_option("--summary", summary_, "also write the score as JSON");
     c->add_option("--optimum", optimum_,
                   "the summary of washout optimum on this flight and machine: adds the "
@@ -65,12 +63,12 @@ class Score : public Command {
     return c;
   }
   int run() override {
-    return cmd_score(input_, commands_, format_, h_, choices_.machine(), summary_, optimum_);
+    return cmd_score(input_, commands_, format_, choices_.step(), choices_.machine(), summary_,
+                     optimum_);
   }
 
  private:
   std::string input_, commands_, format_ = "replay", summary_, optimum_;
-  std::optional<double> h_;
   app::Choices choices_;
 };
 

@@ -1,7 +1,7 @@
 // washout tune INPUT... --machine NAME|FILE --preset NAME -o PRESET.json [--hold-out F...]
 //              [--evaluations N] [--threads N] [the parameter table's options]
 // Tunes a washout against the referee on some flights, reports on others, writes a preset
-// file (src/tune).
+// file (src/judges/tune.hpp).
 
 #include <chrono>
 #include <cmath>
