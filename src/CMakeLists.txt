@@ -103,6 +103,11 @@ add_executable(washout-cli cli/main.cpp cli/options.cpp cli/replay.cpp cli/repor
 set_target_properties(washout-cli PROPERTIES OUTPUT_NAME washout)
 target_link_libraries(washout-cli PRIVATE washout_replay washout_live washout_tune washout_optimum
                       washout_omct CLI11::CLI11)
+# The CLI's files are glue (options, output), the work is in the libraries: -O1 compiles
+# them in half the time of -O3 (CLI11's inline code is generated in every one of them).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" OR CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  target_compile_options(washout-cli PRIVATE $<$<CONFIG:Release>:-O1>)
+endif()
 target_compile_definitions(washout-cli PRIVATE
   WASHOUT_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools" WASHOUT_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 washout_add_warnings(washout-cli)

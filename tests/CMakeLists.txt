@@ -102,7 +102,13 @@ washout_add_data_test(platform_output_test washout_live)
 add_test(NAME Live.LoopbackStreamIsTheOfflineReplay
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/live_loopback.sh $<TARGET_FILE:washout-cli>
                  ${PROJECT_SOURCE_DIR}/data ${PROJECT_SOURCE_DIR}/tools)
-set_tests_properties(Live.LoopbackStreamIsTheOfflineReplay PROPERTIES RUN_SERIAL TRUE TIMEOUT 120)
+# Mostly waiting on sockets and timers: started first (COST), beside the rest; alone under
+# the sanitizers, where the bridge is several times slower and a late frame beyond the
+# watchdog would (rightly) park the machine and change the log.
+set_tests_properties(Live.LoopbackStreamIsTheOfflineReplay PROPERTIES TIMEOUT 120 COST 1000)
+if(CMAKE_BUILD_TYPE STREQUAL "Debug")
+  set_tests_properties(Live.LoopbackStreamIsTheOfflineReplay PROPERTIES RUN_SERIAL TRUE)
+endif()
 # The platform's side of the socket: each packet captured with its arrival time
 # (tools/udp/record.py --arrival) while tools/udp/adversary.py plays a misbehaving host, and
 # platform_check holds the stream to the machine's limits at the platform's tick.
@@ -114,7 +120,7 @@ add_test(NAME Live.PlatformStreamInsideTheMachine
                  ${PROJECT_SOURCE_DIR}/data ${PROJECT_SOURCE_DIR}/tools $<TARGET_FILE:platform_check>)
 # Every day 6 s of each host, four at a time; the long suite 12 s.
 # Not serial: the limits are checked packet by packet (by SEQ), whatever the load.
-set_tests_properties(Live.PlatformStreamInsideTheMachine PROPERTIES TIMEOUT 300
+set_tests_properties(Live.PlatformStreamInsideTheMachine PROPERTIES TIMEOUT 300 COST 900
                      ENVIRONMENT "PLATFORM_SECONDS=6;PLATFORM_JOBS=4")
 add_test(NAME Live.PlatformStreamInsideTheMachineLong
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/platform_socket.sh $<TARGET_FILE:washout-cli>
@@ -356,3 +362,4 @@ add_test(NAME Packages.ListCoversWhatTheBuildFound
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/packages_cover_build.sh ${PROJECT_BINARY_DIR}/CMakeCache.txt
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(Packages.ListCoversWhatTheBuildFound PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+

@@ -45,7 +45,7 @@ echo "1, 2: log equal to the offline replay; $fuzz random datagrams counted as t
 
 # 3: the stream stops 25 s into the turn; the bridge parks, then ends at its idle timeout.
 port=$((port + 2))
-live watchdog --idle-timeout 5 --watchdog 1
+live watchdog --idle-timeout 2.5 --watchdog 1
 python3 "$tools/udp/replay.py" "$stream" "127.0.0.1:$port" --rate 3000 --stop-after 3001
 wait "$pid"
 grep -q "parking: host silent (watchdog)" "$dir/watchdog.err" || { cat "$dir/watchdog.err"; exit 1; }
@@ -75,7 +75,7 @@ h=0.008333333333333333
 args=(--format flightgear --h $h --machine report-gantry --preset landing-case1-stable --watchdog 1.5
       --idle-timeout 2)
 live flightgear
-python3 "$tools/udp/replay.py" "$fg" "127.0.0.1:$port" --rate 500
+python3 "$tools/udp/replay.py" "$fg" "127.0.0.1:$port" --rate 1000
 wait "$pid"
 cmp "$dir/flightgear.csv" "$dir/fg-offline.csv" || { echo "FlightGear: live log differs"; exit 1; }
 echo "5: FlightGear stream: log equal to the offline replay ($(($(wc -l < "$dir/fg-offline.csv") - 1)) steps)"
@@ -99,7 +99,7 @@ expect() {  # expect WORD PATTERN
   grep -q "$2" <<< "$answer" || { echo "control $1: '$answer' has no '$2'"; exit 1; }
 }
 live controls --engage command --control "127.0.0.1:$ctl" --watchdog 1 --idle-timeout 3
-python3 "$tools/udp/replay.py" "$stream" "127.0.0.1:$port" --rate 120 --stop-after 1200 &
+python3 "$tools/udp/replay.py" "$stream" "127.0.0.1:$port" --rate 120 --stop-after 840 &
 sender=$!
 sleep 1
 expect status "state=parked"

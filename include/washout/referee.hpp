@@ -73,8 +73,8 @@ class Referee {
 
   /// The aircraft's and the cab's α (sensed specific force) and ω at the head, at t_k.
   void add(const SensedMotion<double>& aircraft, const SensedMotion<double>& cab) {
-    const Perceived a = aircraft_.step(aircraft.omega, aircraft.alpha);
-    const Perceived c = cab_.step(cab.omega, cab.alpha);
+    const Perceived a = last_aircraft_ = aircraft_.step(aircraft.omega, aircraft.alpha);
+    const Perceived c = last_cab_ = cab_.step(cab.omega, cab.alpha);
     const VestibularModel& m = aircraft_.model();
     for (int i = 0; i < 6; ++i) {
       const double diff = i < 3 ? c.omega[i] - a.omega[i] : c.force[i - 3] - a.force[i - 3];
@@ -87,6 +87,10 @@ class Referee {
     }
     ++rows_;
   }
+
+  /// What the pilot perceives, at the last sample added: in the aircraft, in the cab.
+  [[nodiscard]] const Perceived& last_aircraft() const { return last_aircraft_; }
+  [[nodiscard]] const Perceived& last_cab() const { return last_cab_; }
 
   [[nodiscard]] PerceivedError result() const {
     PerceivedError r;
@@ -107,6 +111,7 @@ class Referee {
     double e2 = 0, raw2 = 0, peak = 0;
   };
   Vestibular aircraft_, cab_;
+  Perceived last_aircraft_{}, last_cab_{};
   std::array<Sums, 6> sums_{};
   long rows_ = 0;
 };

@@ -84,15 +84,12 @@ replay::Session session(const Contestant& c, double h, const Machine& machine) {
 
 replay::Summary play(replay::Session& s, const std::vector<replay::Frame>& frames,
                      std::vector<PerceivedRow>* perceived) {
-  const VestibularModel model = VestibularModel::telban_cardullo_2005();
-  const double g = Parameters{}.g;
-  Vestibular aircraft(model, s.h(), g), cab(model, s.h(), g);
   for (const replay::Frame& f : frames) {
     s.frame(f);
     if (perceived == nullptr) continue;
-    const SensedMotion<double> a = aircraft_motion(f.sample, g);
-    const Perceived ya = aircraft.step(a.omega, a.alpha);
-    const Perceived yc = cab.step(s.command().cab_sensed.omega, s.command().cab_sensed.alpha);
+    // What the session's referee perceived (the vestibular filters run once).
+    const Perceived& ya = s.referee().last_aircraft();
+    const Perceived& yc = s.referee().last_cab();
     PerceivedRow row;
     for (int i = 0; i < 3; ++i) {
       const auto k = static_cast<std::size_t>(i);

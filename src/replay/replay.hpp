@@ -352,6 +352,9 @@ class Session {
   [[nodiscard]] double h() const;
   /// The measures of every frame so far.
   [[nodiscard]] Summary summary() const;
+  /// The referee of the motion sent (its last_aircraft(), last_cab(): what the pilot
+  /// perceives at the last frame).
+  [[nodiscard]] const Referee& referee() const;
 
   struct Impl;
 

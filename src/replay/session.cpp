@@ -178,6 +178,7 @@ struct Session::Impl {
   [[nodiscard]] virtual const Command& command() const = 0;
   [[nodiscard]] virtual double h() const = 0;
   [[nodiscard]] virtual Summary finish() const = 0;
+  [[nodiscard]] virtual const Referee& referee() const = 0;
   Summary s;
 };
 
@@ -233,6 +234,7 @@ class Run final : public Session::Impl {
   Status idle() override { return pipe_.idle(); }
   [[nodiscard]] const Command& command() const override { return pipe_.command(); }
   [[nodiscard]] double h() const override { return pipe_.h(); }
+  [[nodiscard]] const Referee& referee() const override { return referee_; }
 
   [[nodiscard]] Summary finish() const override {
     Summary r = s;
@@ -485,6 +487,9 @@ const Command& Session::command() const {
 }
 double Session::h() const {
   return impl_->h();
+}
+const Referee& Session::referee() const {
+  return impl_->referee();
 }
 Summary Session::summary() const {
   return impl_->finish();
