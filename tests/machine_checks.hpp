@@ -59,6 +59,24 @@ inline void expect_within(const std::vector<Vector6d>& q, const Vector6d& lo, co
   }
 }
 
+// Continuity beyond the limits: the share of steps on which an actuator's acceleration
+// (second difference) reverses the sign it had the step before, counting only steps whose
+// acceleration is above 10⁻³ of the actuator's limit both times.  A command that follows a
+// smooth flight reverses on a few per cent, a white-noise rate on two thirds, a limit cycle
+// at the step frequency on all.
+inline double acceleration_reversals(const std::vector<Vector6d>& q, int i, double a_max, double h) {
+  const double floor = 1e-3 * a_max * h * h;
+  std::size_t counted = 0, reversed = 0;
+  for (std::size_t k = 3; k < q.size(); ++k) {
+    const double a0 = q[k - 1][i] - 2 * q[k - 2][i] + q[k - 3][i];
+    const double a1 = q[k][i] - 2 * q[k - 1][i] + q[k - 2][i];
+    if (std::abs(a0) <= floor || std::abs(a1) <= floor) continue;
+    ++counted;
+    reversed += a0 * a1 < 0 ? 1 : 0;
+  }
+  return counted == 0 ? 0.0 : static_cast<double>(reversed) / static_cast<double>(counted);
+}
+
 // GoogleTest's name for a test on a machine: its name, '-' as '_'.
 inline std::string machine_test_name(const ::testing::TestParamInfo<Machine>& p) {
   std::string n = p.param.name;

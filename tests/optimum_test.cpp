@@ -201,7 +201,10 @@ TEST(Judge, SensitivityRatiosAreTheSessions) {
 // and accelerations; the limit stage acting on fewer than 5 % of the rows; and, the
 // aircraft then held level and at rest for 60 s (at the flight's last heading), the cab
 // home by the law alone: within 5 % of each axis's half travel (a leg's half stroke) of
-// neutral.  (The tuned quasi-optimum on hexapod-generic settles about 0.4° and 0.02 ft off
+// neutral; and no actuator's acceleration reversing on half the steps or more: a limit
+// cycle at the step frequency reverses on all of them (the explicit rate term of errata
+// item 28(a) did, inside the limits), a white-noise rate on two thirds, and the aircraft's
+// own body rates in the turbulence flight on 5-24 %.  (The tuned quasi-optimum on hexapod-generic settles about 0.4° and 0.02 ft off
 // neutral after the report's tasks: a fixed point of its leaking γ loop with the trim
 // return, legs 2.6–3.0 % of their half stroke off.)
 TEST(Judge, TunedPresetsStayInsideAndComeHome) {
@@ -230,6 +233,9 @@ TEST(Judge, TunedPresetsStayInsideAndComeHome) {
           actuators.push_back(test::actuators_of(m, s.command().reference));
         }
         test::expect_within(actuators, l.lo, l.hi, l.v_max, l.a_max, f.h);
+        for (int i = 0; i < 6; ++i)
+          EXPECT_LT(test::acceleration_reversals(actuators, i, l.a_max[i], f.h), 0.5)
+              << "actuator " << i;
         const Vector6d off = actuators.back() - actuators.front();
         for (int i = 0; i < 6; ++i)
           EXPECT_LE(std::abs(off[i]), 0.05 * (l.hi[i] - l.lo[i]) / 2) << "actuator " << i;

@@ -605,28 +605,30 @@ Parameters attitude_washout_law() {
 // The attitude's excursion in the index (docs/errata.md item 28) against its closed form.
 // The aircraft held banked at φ₀ and at rest, the cab starting at its attitude, the law
 // above (ω_A = 0: the gain on γ is its floor G): the law's roll rate is
-// φ̇ = G p_φ = −G ε_λ (T_λ φ + (T_λ²/2) φ̇), so φ(t) = φ₀ e^{−t/τ}, τ = (1 + aT_λ²/2)/(aT_λ),
-// a = G ε_λ: 3.5 s with the index's horizon (T_λ = T), 5.5 s with half of it.  Without the
-// term (ε_λ = 0, the report's index) the cab stays banked: the report's law has no reason
-// to leave the aircraft's attitude.
+// φ̇ = G p_φ = −G ε_λ (T_λ φ + (T_λ²/2) φ̇), so φ̇ = −φ/τ, τ = (1 + aT_λ²/2)/(aT_λ),
+// a = G ε_λ: 3.5 s with the index's horizon (T_λ = T), 5.5 s with half of it.  With the
+// rate term implicit (item 28(a)) the step's Euler update is that rate exactly, so
+// φₙ = φ₀ (1 − h/τ)ⁿ; at ε_λ = 20 (aT²/2 = 4, where the explicit recursion would diverge)
+// as well.  Without the term (ε_λ = 0, the report's index) the cab stays banked: the
+// report's law has no reason to leave the aircraft's attitude.
 TEST(Stepper, AttitudeWeightWashesTheAttitudeOutAsItsClosedForm) {
   Parameters p = attitude_washout_law();
-  const double phi0 = 0.3, a = p.omega_floor_sq / p.k * 2.0;
+  const double phi0 = 0.3;
   AircraftSampled banked{};
   banked.attitude.phi = phi0;
-  for (const auto& [weight, horizon] : {std::pair{2.0, 1.0}, {2.0, 0.5}, {0.0, 1.0}}) {
+  for (const auto& [weight, horizon] :
+       {std::pair{2.0, 1.0}, {2.0, 0.5}, {20.0, 1.0}, {0.0, 1.0}}) {
     p.attitude_weight = weight;
     p.attitude_horizon = horizon;
-    const double T = horizon * p.T, tau = (1 + a * T * T / 2) / (a * T);
+    const double a = p.omega_floor_sq / p.k * weight, T = horizon * p.T;
+    const double tau = (1 + a * T * T / 2) / (a * T);
     Stepperd s(p);
     ASSERT_EQ(s.initialize(banked), Status::kOk);
     for (int i = 1; i <= 1000; ++i) {
       ASSERT_EQ(s.step(banked), Status::kOk);
-      if (i % 100 != 0) continue;
-      const double t = i * p.h;
-      const double expected = weight > 0 ? phi0 * std::exp(-t / tau) : phi0;
-      EXPECT_NEAR(s.state().attitude.phi, expected, 0.01 * expected)
-          << "t " << t << ", ε_λ " << weight << ", T_λ/T " << horizon;
+      const double expected = weight > 0 ? phi0 * std::pow(1 - p.h / tau, i) : phi0;
+      ASSERT_NEAR(s.state().attitude.phi, expected, 1e-6)
+          << "step " << i << ", ε_λ " << weight << ", T_λ/T " << horizon;
     }
   }
 }

@@ -247,21 +247,32 @@ void step_corrected(const LawConstants<Scalar>& c, const CabState<Scalar>& x,
       out.p_v, C_c, out.aircraft.alpha, out.aircraft.beta, a_A, c.K_beta, c.beta_floor_sq);
   out.a = tw.a;                    // eq. (2.97)
   out.cab_accel = s.accel + tw.a;  // eq. (2.94)
+  // The angular velocity reproduced: s_ω ω_A (item 28; s_ω = 1: the report's, to the bit).
+  const Vector3<Scalar> omega_A = c.rotation_scale * s.omega;
   // γ, and with the attitude's excursion in the index (item 28) its adjoint over the
   // horizon T_λ in body axes, (F⁻¹)ᵀ p_λ with p_λ = −ε_λ (T_λ (λ_c − λ_tc) + (T_λ²/2) λ̇_c),
-  // λ_tc the tilt coordination's target (neutral without it), λ̇_c the last step's gimbal
-  // rates (explicit: stable for G ε_λ T_λ²/2 < 1).
+  // λ_tc the tilt coordination's target (neutral without it).  λ̇_c is this step's,
+  // F⁻¹ω_c with ω_c = ω_A + y: its ω_A part here, its y part solved below.
   Vector3<Scalar> gamma = x.gamma;
   if (any_lane(c.attitude_position > Scalar(0))) {
     const Vector3<Scalar> p_lambda =
         -(c.attitude_position * (x.attitude.vector() - tilt_target(c, out.aircraft.alpha)) +
-          c.attitude_rate * rates_before);
+          c.attitude_rate * gimbal_rates(trig_c, omega_A, c.damping));
     gamma += F_rates_inverse(trig_c).transpose() * p_lambda;
   }
-  // The angular velocity reproduced: s_ω ω_A (item 28; s_ω = 1: the report's, to the bit).
-  const Vector3<Scalar> omega_A = c.rotation_scale * s.omega;
   RotationalWashout<Scalar> rw =
       rotational_washout(gamma, omega_A, c.k, c.K_omega, c.omega_floor_sq);
+  if (any_lane(c.attitude_position > Scalar(0))) {
+    // The y part of p_λ's rate term adds −b y to Ω, b = (|ω_A|²/k) ε_λ T_λ²/2 (the floor
+    // for |ω_A|² where larger), with (F⁻¹)ᵀF⁻¹ taken as I (exact at neutral).  Then
+    // y = shrink(Ω − b y) (eq. 2.98) has the solution y = shrink(Ω)/(1 + b): the rate term
+    // implicit, exact in y, stable for any b (errata item 28(a)).
+    const Scalar b =
+        c.attitude_rate * max(omega_A.squaredNorm(), c.omega_floor_sq) / c.k;
+    rw.factor /= Scalar(1) + b;
+    rw.omega_err /= Scalar(1) + b;
+    rw.omega_c = omega_A + rw.omega_err;
+  }
   // G, the gain on γ in ω_c − ω_A (eq. 2.98, with the floor): for the bounds below.
   const auto tilt_gain = [&] {
     return Scalar(rw.factor * max(omega_A.squaredNorm(), c.omega_floor_sq) / c.k);

@@ -70,6 +70,17 @@ class Tune : public Command {
     app::PresetFile file;
     file.algorithm = algorithm;
     file.preset = preset;
+    // The law the tuning ran: what the user chose for it (options and --preset-file) that
+    // is not a knob, then the knobs' values.
+    const app::Choices chosen = options_.with_file();
+    auto of_the_law = [&](const std::string& name) {
+      const app::ParameterEntry* e = app::find_parameter(name);
+      return e != nullptr && (e->scope == law || e->scope == app::Scope::kCommon);
+    };
+    for (const auto& [name, value] : chosen.numbers)
+      if (of_the_law(name)) file.parameters.numbers[name] = value;
+    for (const auto& [name, value] : chosen.words)
+      if (of_the_law(name)) file.parameters.words[name] = value;
     for (std::size_t i = 0; i < knobs.size(); ++i) file.parameters.set(knobs[i].name, r.values[i]);
     const double E_base_train = E(base, train), E_train = E(tuned, train),
                  E_base_test = E(base, test), E_test = E(tuned, test);
