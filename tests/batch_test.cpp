@@ -101,7 +101,8 @@ TYPED_TEST(Batch, EveryLaneIsItsStepperWithTheStabilisedPresets) {
 
 TYPED_TEST(Batch, EveryLaneIsItsStepperWithItem28sTilt) {
   // docs/errata.md item 28 on every lane, its values differing: the attitude in the index
-  // with its tilt coordination, its own horizon and the bound on its rate.
+  // with its tilt coordination, its own horizon, the bound on its rate and the low-pass on
+  // its target.
   run_against_steppers<TypeParam::kLanes>(kStablePresets, 0, 3000, [](Parameters& p, int i) {
     p.omega_floor_sq = 0.1;
     p.attitude_weight = 100.0 + 50 * i;
@@ -109,6 +110,7 @@ TYPED_TEST(Batch, EveryLaneIsItsStepperWithItem28sTilt) {
     p.attitude_horizon = 0.25 + 0.05 * i;
     p.rotation_scale = 0.3;
     p.attitude_rate_max = (2.0 + i) * M_PI / 180;
+    p.tilt_force_time = 0.2 + 0.1 * i;
   });
 }
 

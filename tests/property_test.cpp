@@ -59,7 +59,8 @@ bool bits_equal(const CabStated& a, const CabStated& b) {
     return std::memcmp(x.data(), y.data(), sizeof(double) * 3) == 0;
   };
   return same(a.position, b.position) && same(a.velocity, b.velocity) &&
-         same(a.attitude.vector(), b.attitude.vector()) && same(a.gamma, b.gamma);
+         same(a.attitude.vector(), b.attitude.vector()) && same(a.gamma, b.gamma) &&
+         same(a.tilt_force, b.tilt_force);
 }
 
 TEST(Property, AMillionRandomStepsNeverGiveANonFiniteOutput) {

@@ -41,9 +41,9 @@ CabStated run(const Parameters& p, const Manoeuvre& m, double duration) {
   return s.state();
 }
 
-Eigen::Matrix<double, 12, 1> flat(const CabStated& c) {
-  Eigen::Matrix<double, 12, 1> v;
-  v << c.position, c.velocity, c.attitude.vector(), c.gamma;
+Eigen::Matrix<double, 15, 1> flat(const CabStated& c) {
+  Eigen::Matrix<double, 15, 1> v;
+  v << c.position, c.velocity, c.attitude.vector(), c.gamma, c.tilt_force;
   return v;
 }
 
@@ -681,6 +681,36 @@ TEST(Stepper, TiltCoordinationSettlesAtTheTiltOfTheSpecificForce) {
     const double t = i * p.h, expected = theta_tc * (1 - std::exp(-t / tau));
     EXPECT_NEAR(s.state().attitude.theta, expected, 0.01 * theta_tc) << "t " << t;
     EXPECT_NEAR(s.state().attitude.phi, 0.0, 1e-12) << "t " << t;
+  }
+}
+
+// The tilt coordination's low-pass (docs/errata.md item 28(f)) against its closed form: the
+// aircraft of the test above at rest until t = 0 and then pushed, so the target's specific
+// force rises as 1 − e^{−t/τ_f}, τ_f = tilt_force_time = 1 s, and the pitch, the lag τ of
+// that, as θ_tc (1 − (τ e^{−t/τ} − τ_f e^{−t/τ_f})/(τ − τ_f)) (1 % of θ_tc over 15 s; asin
+// is linear to 0.3 % here).  Unfiltered it would be θ_tc (1 − e^{−t/τ}): 0.25 θ_tc at 1 s
+// against 0.10 θ_tc, and the cab's rate would jump at t = 0.
+TEST(Stepper, TiltCoordinationLowPassesItsTarget) {
+  Parameters p = attitude_washout_law();
+  p.attitude_weight = 2.0;
+  p.tilt_coordination = 0.8;
+  p.tilt_force_time = p.T / 2;
+  const double accel = 5.0, a = p.omega_floor_sq / p.k * p.attitude_weight;
+  const double tau = (1 + a * p.T * p.T / 2) / (a * p.T), tau_f = p.T / 2;
+  const double theta_tc = std::asin(p.tilt_coordination * accel / p.g);
+  AircraftSampled pushed{};
+  Stepperd s(p);
+  ASSERT_EQ(s.initialize(pushed), Status::kOk);
+  pushed.accel.x() = accel;
+  for (int i = 1; i <= 1500; ++i) {
+    ASSERT_EQ(s.step(pushed), Status::kOk);
+    if (i % 50 != 0) continue;
+    const double t = i * p.h;
+    const double expected =
+        theta_tc * (1 - (tau * std::exp(-t / tau) - tau_f * std::exp(-t / tau_f)) / (tau - tau_f));
+    EXPECT_NEAR(s.state().attitude.theta, expected, 0.01 * theta_tc) << "t " << t;
+    EXPECT_NEAR(s.state().tilt_force.x(), accel * (1 - std::exp(-t / tau_f)), 0.01 * accel)
+        << "t " << t;
   }
 }
 

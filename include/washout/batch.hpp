@@ -72,13 +72,14 @@ template <int N, class Scalars, class Packet>
 #endif
 
 // The law's optional terms, each on where its parameter is positive.
-[[nodiscard]] inline std::array<std::pair<const char*, double>, 10> optional_terms(
+[[nodiscard]] inline std::array<std::pair<const char*, double>, 11> optional_terms(
     const Parameters& p) {
   return {{{"attitude_weight", p.attitude_weight},
            {"tilt_coordination", p.tilt_coordination},
            {"tilt_gain_fraction", p.tilt_gain_fraction},
            {"tilt_rate_max", p.tilt_rate_max},
            {"attitude_rate_max", p.attitude_rate_max},
+           {"tilt_force_time", p.tilt_force_time},
            {"attitude_return_time", p.attitude_return_time},
            {"gamma_leak_time", p.gamma_leak_time},
            {"limits.attitude", p.limits.attitude},

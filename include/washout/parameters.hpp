@@ -120,14 +120,19 @@ struct Parameters {
   /// The horizon over which that excursion is weighed, a fraction of T (item 28): T_λ =
   /// this·T in p_λ = −ε_λ (T_λ (λ_c − λ_tc) + (T_λ²/2) λ̇_c).  The attitude then settles with
   /// τ = (1 + aT_λ²/2)/(aT_λ), a = Gε_λ, at least T_λ/2: a tilt as quick as a short horizon
-  /// allows without shortening the translation's T; the rate term is the last step's, so
-  /// aT_λ²/2 < 1 keeps it stable.  1, the default: the index's T.
+  /// allows without shortening the translation's T (the rate term implicit: stable for
+  /// any aT_λ²/2).  1, the default: the index's T.
   double attitude_horizon = 1.0;
   /// A bound on the rate at which that excursion's term, (|ω_A|²/k)(F⁻¹)ᵀp_λ of ω_c, turns
   /// the cab, per body axis (item 28(e)): the tilt coordination kept below a rotation
   /// threshold, as the classical's tilt-rate limit keeps its tilt.  Apart from
   /// tilt_rate_max, which bounds γ's term.  0, the default, leaves it free.
   double attitude_rate_max = 0.0;  ///< rad/s
+  /// The time constant of a low-pass on the aircraft's specific force that the tilt
+  /// coordination aims for (item 28(f)): λ_tc from ᾱ_A, ᾱ̇_A = (α_A − ᾱ_A)/τ, instead of
+  /// this sample's α_A, so that a passing force (turbulence) does not turn the cab.  T_λ/2
+  /// has the delay of a moving mean over the horizon.  0, the default: no low-pass.
+  double tilt_force_time = 0.0;  ///< s
   /// The scale s_ω of the angular velocity the rotational washout reproduces (corrected
   /// mode; an extension, docs/errata.md item 28): eq. (2.98) with s_ω ω_A for ω_A, the
   /// report's "scaling" (Section 1) in its own law.  1, the default, is the report's.
@@ -171,6 +176,7 @@ struct Parameters {
       fail("tilt_coordination", tilt_coordination, ">= 0 and <= 1");
     check_positive("rotation_scale", rotation_scale);
     check_non_negative("attitude_rate_max", attitude_rate_max);
+    check_non_negative("tilt_force_time", tilt_force_time);
     if (!(attitude_horizon > 0.0 && attitude_horizon <= 1.0))
       fail("attitude_horizon", attitude_horizon, "> 0 and <= 1");
     if (!(tilt_gain_fraction >= 0.0 && tilt_gain_fraction < 1.0)) {

@@ -34,6 +34,9 @@ struct CabState {
   Vector3<Scalar> velocity = Vector3<Scalar>::Zero();  ///< ṙ_c, inertial, ft/s [CVX..CVZ]
   GimbalAngles<Scalar> attitude;                       ///< λ_c, pitch-yaw-roll, rad
   Vector3<Scalar> gamma = Vector3<Scalar>::Zero();     ///< γ, eq. (2.64) [GAMM1..3]
+  /// ᾱ_A, the aircraft's specific force the tilt coordination aims for, body axes, ft/s²:
+  /// α_A, or with tilt_force_time α_A low-passed (errata item 28(f)).  Zero without it.
+  Vector3<Scalar> tilt_force = Vector3<Scalar>::Zero();
 };
 
 /// What a step returns: the command after the step, and the quantities at the start
@@ -64,8 +67,10 @@ struct LawConstants {
   // and return rates' sum and product.
   Scalar tilt_gain_fraction, attitude_limit, accel_limit, attitude_accel_limit, e1, e0;
   // p_λ's coefficients (item 28): ε_λ T_λ and ε_λ T_λ²/2; the tilt coordination's fraction;
-  // the rotation's scale s_ω; the bound on p_λ's part of the rate.
-  Scalar attitude_position, attitude_rate, tilt_coordination, rotation_scale, attitude_rate_max;
+  // the rotation's scale s_ω; the bound on p_λ's part of the rate; the time constant of the
+  // tilt coordination's low-pass (0: none, and none without tilt coordination).
+  Scalar attitude_position, attitude_rate, tilt_coordination, rotation_scale, attitude_rate_max,
+      tilt_force_time;
 
   LawConstants() = default;
   explicit LawConstants(const Parameters& p)
@@ -98,7 +103,8 @@ struct LawConstants {
                                           p.attitude_horizon * p.T / 2)),
         tilt_coordination(static_cast<Scalar>(p.tilt_coordination)),
         rotation_scale(static_cast<Scalar>(p.rotation_scale)),
-        attitude_rate_max(static_cast<Scalar>(p.attitude_rate_max)) {}
+        attitude_rate_max(static_cast<Scalar>(p.attitude_rate_max)),
+        tilt_force_time(static_cast<Scalar>(p.tilt_coordination > 0 ? p.tilt_force_time : 0.0)) {}
 
   /// γ's backward-Euler leak over a step h: 1/(1 + h/τ_γ), or 1 without a leak.
   [[nodiscard]] Scalar leak(Scalar step) const {
@@ -174,16 +180,17 @@ void flush_tiny(CabState<Scalar>& c) {
   flush_tiny(a);
   c.attitude = GimbalAngles<Scalar>::from_vector(a);
   flush_tiny(c.gamma);
+  flush_tiny(c.tilt_force);
 }
 // Every field of the output, so that nothing non-finite can leave a step.
 template <class Scalar>
 [[nodiscard]] auto all_finite(const StepOutput<Scalar>& o) {
-  return scalars_finite<Scalar, 48>(o);
+  return scalars_finite<Scalar, 51>(o);
 }
 
 // IMODE −1's output for the heading-referenced sample s whose attitude's sines and cosines
 // are trig_A: cab at the origin and at rest, λ_c = λ_A (eq. 2.4), γ = 0, the aircraft's
-// α_A, β_A, ω_A.
+// α_A, β_A, ω_A (and with tilt coordination ᾱ_A = α_A: item 28(f)'s low-pass at rest).
 template <class Scalar>
 void initial_output(const LawConstants<Scalar>& c, const AircraftSample<Scalar>& s,
                     const AngleTrig<Scalar>& trig_A, StepOutput<Scalar>& out) {
@@ -191,6 +198,8 @@ void initial_output(const LawConstants<Scalar>& c, const AircraftSample<Scalar>&
   const Matrix3<Scalar> C_A = C_body_inertial_conventional(trig_A);
   out.cab.attitude = gimbal_from_dcm(C_A);
   out.aircraft = sense(C_A, s.accel, s.omega, c.g);
+  // (A batch's lanes all have tilt coordination or none: batch.hpp's optional terms.)
+  if (any_lane(c.tilt_coordination > Scalar(0))) out.cab.tilt_force = out.aircraft.alpha;
 }
 
 // λ̇_c − λ̇_A, the rotational washout u of eq. (2.98), for the output only; the sines
@@ -253,10 +262,20 @@ void step_corrected(const LawConstants<Scalar>& c, const CabState<Scalar>& x,
   // horizon T_λ in body axes, (F⁻¹)ᵀ p_λ with p_λ = −ε_λ (T_λ (λ_c − λ_tc) + (T_λ²/2) λ̇_c),
   // λ_tc the tilt coordination's target (neutral without it).  λ̇_c is this step's,
   // F⁻¹ω_c with ω_c = ω_A + y: its ω_A part here, its y part solved below.
+  // With tilt_force_time τ > 0 the target aims for ᾱ_A (item 28(f)): α_A low-passed by
+  // backward Euler (stable for any h), the constant the horizon's adjoint assumes estimated
+  // over the recent past rather than taken from this sample alone.
+  out.cab.tilt_force = x.tilt_force;
+  if (any_lane(c.tilt_force_time > Scalar(0))) {
+    const Scalar r = h / c.tilt_force_time;
+    out.cab.tilt_force = (x.tilt_force + r * out.aircraft.alpha) / (Scalar(1) + r);
+  } else if (any_lane(c.tilt_coordination > Scalar(0))) {
+    out.cab.tilt_force = out.aircraft.alpha;
+  }
   Vector3<Scalar> gamma = x.gamma;
   if (any_lane(c.attitude_position > Scalar(0))) {
     const Vector3<Scalar> p_lambda =
-        -(c.attitude_position * (x.attitude.vector() - tilt_target(c, out.aircraft.alpha)) +
+        -(c.attitude_position * (x.attitude.vector() - tilt_target(c, out.cab.tilt_force)) +
           c.attitude_rate * gimbal_rates(trig_c, omega_A, c.damping));
     gamma += F_rates_inverse(trig_c).transpose() * p_lambda;
   }
@@ -503,6 +522,7 @@ class Stepper {
     out.cab.velocity = x.velocity + c_.h * out.cab_accel;
     out.cab.attitude = GimbalAngles<Scalar>::from_vector(x.attitude.vector() + c_.h * out.cab_rates);
     out.cab.gamma = x.gamma + c_.h * out.gamma_rate;
+    out.cab.tilt_force = x.tilt_force;  // no tilt coordination in the listing
     return Status::kOk;
   }
 

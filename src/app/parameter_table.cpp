@@ -83,6 +83,9 @@ const std::vector<ParameterEntry> kTable = {
   {"attitude_rate_max", Scope::kQuasiOptimum, 1, "deg/s", kDeg, "", 0, kInf, false, false,
    "bound on the rate the attitude's excursion turns the cab at (with attitude_weight; 0: free)",
    "0.05", std::nullopt, QUASI(attitude_rate_max)},
+  {"tilt_force_time", Scope::kQuasiOptimum, 1, "s", 1, "", 0, kInf, false, false,
+   "time constant of a low-pass on the specific force the tilt coordination aims for (with "
+   "tilt_coordination; 0: none)", "0.5", std::nullopt, QUASI(tilt_force_time)},
   {"rotation_scale", Scope::kQuasiOptimum, 1, "", 1, "", 0, kInf, true, false,
    "scale of the angular velocity the rotational washout reproduces (1: the report's)", "0.5",
    TuneRange{0.05, 1.0, false}, QUASI(rotation_scale)},

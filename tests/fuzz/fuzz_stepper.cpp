@@ -13,6 +13,7 @@ bool same_bits(const washout::CabStated& a, const washout::CabStated& b) {
   return std::memcmp(a.position.data(), b.position.data(), 24) == 0 &&
          std::memcmp(a.velocity.data(), b.velocity.data(), 24) == 0 &&
          std::memcmp(a.gamma.data(), b.gamma.data(), 24) == 0 &&
+         std::memcmp(a.tilt_force.data(), b.tilt_force.data(), 24) == 0 &&
          std::memcmp(&a.attitude, &b.attitude, sizeof a.attitude) == 0;
 }
 

@@ -160,8 +160,10 @@ def test_every_parameter_is_the_clis_and_round_trips_through_a_preset_file(tmp_p
         name, example, vector = e["name"], e["example"], len(e["components"]) == 3
         full = dict(base, algorithm="classical") if name.startswith("classical_") else dict(base)
         # Terms of the attitude's excursion: with it on.
-        if name in ("tilt_coordination", "attitude_horizon", "attitude_rate_max"):
+        if name in ("tilt_coordination", "attitude_horizon", "attitude_rate_max", "tilt_force_time"):
             full["attitude_weight"] = 1.0
+        if name == "tilt_force_time":
+            full["tilt_coordination"] = 0.5
         kwargs = {k: v for k, v in full.items() if k != name}
         value = example if e["words"] else float(example)
         py = washout.replay(s, **kwargs, **{name: [value] * 3 if vector else value})
