@@ -204,9 +204,8 @@ TEST(Judge, SensitivityRatiosAreTheSessions) {
 // neutral; and no actuator's acceleration reversing on half the steps or more: a limit
 // cycle at the step frequency reverses on all of them (the explicit rate term of errata
 // item 28(a) did, inside the limits), a white-noise rate on two thirds, and the aircraft's
-// own body rates in the turbulence flight on 5-24 %.  (The tuned quasi-optimum on hexapod-generic settles about 0.4° and 0.02 ft off
-// neutral after the report's tasks: a fixed point of its leaking γ loop with the trim
-// return, legs 2.6–3.0 % of their half stroke off.)
+// own body rates in the turbulence flight on 5-24 %.  (A leaking γ loop with the trim
+// return can come to rest a little off neutral, at a fixed point of the two: hence 5 %.)
 TEST(Judge, TunedPresetsStayInsideAndComeHome) {
   for (const Machine& m : {report_gantry(), hexapod_generic()}) {
     const test::MachineLimits l = test::limits_of(m);

@@ -716,9 +716,8 @@ TEST(Stepper, TiltCoordinationLowPassesItsTarget) {
 
 // The bound on the attitude excursion's rate (docs/errata.md item 28(e)) against its
 // closed form: the tilt coordination's level aircraft of the test above, the weight 4
-// (a = 0.4, aT²/2 = 0.8 < 1: the explicit rate term is stable) and the rate bounded to
-// r = 0.5 °/s.  The free law's rate, a(T(θ_tc − θ) − (T²/2)r), is above r while
-// θ < 0.105 rad, so for these 5 s the cab's pitch rises as the ramp r·t and its roll stays
+// (a = 0.4) and the rate bounded to r = 0.5 °/s.  The free law's rate at the rate r,
+// a(T(θ_tc − θ) − (T²/2)r), is above r while θ < 0.105 rad, so for these 5 s the cab's pitch rises as the ramp r·t and its roll stays
 // 0 (10⁻⁷: γ's term, of order ε, is not bounded).  Without the bound it is past twice the
 // ramp's end by then (its τ is 2.25 s).
 TEST(Stepper, AttitudeRateMaxRampsTheTiltAtItsBound) {

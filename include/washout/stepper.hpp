@@ -286,8 +286,7 @@ void step_corrected(const LawConstants<Scalar>& c, const CabState<Scalar>& x,
     // for |ω_A|² where larger), with (F⁻¹)ᵀF⁻¹ taken as I (exact at neutral).  Then
     // y = shrink(Ω − b y) (eq. 2.98) has the solution y = shrink(Ω)/(1 + b): the rate term
     // implicit, exact in y, stable for any b (errata item 28(a)).
-    const Scalar b =
-        c.attitude_rate * max(omega_A.squaredNorm(), c.omega_floor_sq) / c.k;
+    const Scalar b = c.attitude_rate * max(omega_A.squaredNorm(), c.omega_floor_sq) / c.k;
     rw.factor /= Scalar(1) + b;
     rw.omega_err /= Scalar(1) + b;
     rw.omega_c = omega_A + rw.omega_err;
