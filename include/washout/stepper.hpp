@@ -34,8 +34,8 @@ struct CabState {
   Vector3<Scalar> velocity = Vector3<Scalar>::Zero();  ///< ṙ_c, inertial, ft/s [CVX..CVZ]
   GimbalAngles<Scalar> attitude;                       ///< λ_c, pitch-yaw-roll, rad
   Vector3<Scalar> gamma = Vector3<Scalar>::Zero();     ///< γ, eq. (2.64) [GAMM1..3]
-  /// ᾱ_A, the aircraft's specific force the tilt coordination aims for, body axes, ft/s²:
-  /// α_A, or with tilt_force_time α_A low-passed (errata item 28(f)).  Zero without it.
+  /// ᾱ_A, the low-pass of the aircraft's specific force that the tilt coordination aims
+  /// for with tilt_force_time (errata item 28(f)), body axes, ft/s².  Zero without it.
   Vector3<Scalar> tilt_force = Vector3<Scalar>::Zero();
 };
 
@@ -190,7 +190,7 @@ template <class Scalar>
 
 // IMODE −1's output for the heading-referenced sample s whose attitude's sines and cosines
 // are trig_A: cab at the origin and at rest, λ_c = λ_A (eq. 2.4), γ = 0, the aircraft's
-// α_A, β_A, ω_A (and with tilt coordination ᾱ_A = α_A: item 28(f)'s low-pass at rest).
+// α_A, β_A, ω_A (and with item 28(f)'s low-pass ᾱ_A = α_A: the low-pass at rest).
 template <class Scalar>
 void initial_output(const LawConstants<Scalar>& c, const AircraftSample<Scalar>& s,
                     const AngleTrig<Scalar>& trig_A, StepOutput<Scalar>& out) {
@@ -198,8 +198,8 @@ void initial_output(const LawConstants<Scalar>& c, const AircraftSample<Scalar>&
   const Matrix3<Scalar> C_A = C_body_inertial_conventional(trig_A);
   out.cab.attitude = gimbal_from_dcm(C_A);
   out.aircraft = sense(C_A, s.accel, s.omega, c.g);
-  // (A batch's lanes all have tilt coordination or none: batch.hpp's optional terms.)
-  if (any_lane(c.tilt_coordination > Scalar(0))) out.cab.tilt_force = out.aircraft.alpha;
+  // (A batch's lanes all have the low-pass or none: batch.hpp's optional terms.)
+  if (any_lane(c.tilt_force_time > Scalar(0))) out.cab.tilt_force = out.aircraft.alpha;
 }
 
 // λ̇_c − λ̇_A, the rotational washout u of eq. (2.98), for the output only; the sines
@@ -266,35 +266,35 @@ void step_corrected(const LawConstants<Scalar>& c, const CabState<Scalar>& x,
   // backward Euler (stable for any h), the constant the horizon's adjoint assumes estimated
   // over the recent past rather than taken from this sample alone.
   out.cab.tilt_force = x.tilt_force;
+  const Vector3<Scalar>* target_force = &out.aircraft.alpha;
   if (any_lane(c.tilt_force_time > Scalar(0))) {
     const Scalar r = h / c.tilt_force_time;
     out.cab.tilt_force = (x.tilt_force + r * out.aircraft.alpha) / (Scalar(1) + r);
-  } else if (any_lane(c.tilt_coordination > Scalar(0))) {
-    out.cab.tilt_force = out.aircraft.alpha;
+    target_force = &out.cab.tilt_force;
   }
   Vector3<Scalar> gamma = x.gamma;
   if (any_lane(c.attitude_position > Scalar(0))) {
     const Vector3<Scalar> p_lambda =
-        -(c.attitude_position * (x.attitude.vector() - tilt_target(c, out.cab.tilt_force)) +
+        -(c.attitude_position * (x.attitude.vector() - tilt_target(c, *target_force)) +
           c.attitude_rate * gimbal_rates(trig_c, omega_A, c.damping));
     gamma += F_rates_inverse(trig_c).transpose() * p_lambda;
   }
   RotationalWashout<Scalar> rw =
       rotational_washout(gamma, omega_A, c.k, c.K_omega, c.omega_floor_sq);
+  // |ω_A|²/k (the floor for |ω_A|² where larger), the unshrunk gain on γ in Ω (eq. 2.98).
+  const Scalar gamma_gain = max(omega_A.squaredNorm(), c.omega_floor_sq) / c.k;
   if (any_lane(c.attitude_position > Scalar(0))) {
-    // The y part of p_λ's rate term adds −b y to Ω, b = (|ω_A|²/k) ε_λ T_λ²/2 (the floor
-    // for |ω_A|² where larger), with (F⁻¹)ᵀF⁻¹ taken as I (exact at neutral).  Then
+    // The y part of p_λ's rate term adds −b y to Ω, b = (|ω_A|²/k) ε_λ T_λ²/2, with
+    // (F⁻¹)ᵀF⁻¹ taken as I (exact at neutral).  Then
     // y = shrink(Ω − b y) (eq. 2.98) has the solution y = shrink(Ω)/(1 + b): the rate term
     // implicit, exact in y, stable for any b (errata item 28(a)).
-    const Scalar b = c.attitude_rate * max(omega_A.squaredNorm(), c.omega_floor_sq) / c.k;
+    const Scalar b = c.attitude_rate * gamma_gain;
     rw.factor /= Scalar(1) + b;
     rw.omega_err /= Scalar(1) + b;
     rw.omega_c = omega_A + rw.omega_err;
   }
   // G, the gain on γ in ω_c − ω_A (eq. 2.98, with the floor): for the bounds below.
-  const auto tilt_gain = [&] {
-    return Scalar(rw.factor * max(omega_A.squaredNorm(), c.omega_floor_sq) / c.k);
-  };
+  const auto tilt_gain = [&] { return Scalar(rw.factor * gamma_gain); };
   if (any_lane(c.tilt_gain_fraction > Scalar(0) || c.tilt_rate_max > Scalar(0))) {
     // The residual-tilt part of ω_c − ω_A, G·γ, bounded (errata items 24 and 25).
     const Scalar G = tilt_gain();
