@@ -2,12 +2,16 @@
 # Regenerates data/presets/tuned-{quasi-optimum,classical}-MACHINE.json for both built-in
 # machines, each the same way: `washout tune` from landing-case2-stable (the classical from
 # its defaults, with that row's index weights and heading stage) on the training flights
-# (the report's three tasks, JSBSim's steep turn and stall), the held-out flights reported
-# apart (the other JSBSim flights; the judge adds the FlightGear recording), the geometric
+# (the report's three tasks, JSBSim's steep turn and turbulence: a manoeuvre and a disturbance,
+# so that the tuning prices a quick tilt against the noise it passes), the held-out flights
+# reported apart (the other JSBSim flights; the judge adds the FlightGear recording), the geometric
 # mean of E/E_fixed minimised by BOBYQA from several starts.  The quasi-optimum's first
 # start has docs/errata.md item 28's extensions on (the attitude's weight in the index with
 # its tilt coordination, a floor on the γ gain, the rotation scaled to 0.2): the valley where
 # they act together is one the other starts (a Halton sequence over 22 knobs) do not find.
+# Its tilt target's specific force is low-passed at 0.1 s (item 28(f)), fixed, not a knob: the
+# referee does not price a cab rate that follows the flight model's step-to-step noise, and
+# without it the turbulence's cab rates reverse on half the steps (docs/comparison.md).
 # hexapod-generic's first start is report-gantry's result, for both washouts: the machines
 # differ only in their limits, and a washout tuned for the larger one that stays inside the
 # smaller is a start BOBYQA from the row alone did not reach (0.851 against 0.892).
@@ -20,10 +24,11 @@ evaluations=${2:-1600}
 starts=${3:-4}
 data=$here/../data
 train=("$data/tracking.csv" "$data/landing.csv" "$data/pullup.csv"
-       "$data/jsbsim/steep-turn.jsbsim.csv" "$data/jsbsim/stall.jsbsim.csv")
+       "$data/jsbsim/steep-turn.jsbsim.csv" "$data/jsbsim/turbulence.jsbsim.csv")
 hold=("$data/jsbsim/approach-touchdown.jsbsim.csv" "$data/jsbsim/holding.jsbsim.csv"
-      "$data/jsbsim/turbulence.jsbsim.csv")
-extensions=(--omega-floor-sq 0.1 --attitude-weight 1 --tilt-coordination 1 --rotation-scale 0.2)
+      "$data/jsbsim/stall.jsbsim.csv")
+extensions=(--omega-floor-sq 0.1 --attitude-weight 1 --tilt-coordination 1 --rotation-scale 0.2
+            --tilt-force-time 0.1)
 for machine in report-gantry hexapod-generic; do
   for algorithm in quasi-optimum classical; do
     out="$data/presets/tuned-$algorithm-$machine.json"

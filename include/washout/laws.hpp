@@ -80,6 +80,43 @@ template <class Scalar>
   return any_lane(none) ? where(none, Scalar(1), f) : f;
 }
 
+/// The shrinkage solved implicitly: the u with u = factor(ξ)·ξ for ξ = c − (a − 1)∘u, a ≥ 1 per
+/// axis, i.e. the minimiser of ½uᵀdiag(a)u − c·u + threshold·|u| (strictly convex, so one
+/// solution; docs/errata.md item 28(g)).  u = 0 where |c| ≤ threshold; otherwise
+/// u_i = c_i ρ/(a_i ρ + threshold) with ρ = |u| the root of Σ c_i²/(a_i ρ + threshold)² = 1,
+/// a convex decreasing function of ρ: Newton from ρ = (|c| − threshold)/max a, where it is
+/// not negative, rises to the root without overshoot.  For a = 1 it is factor(c)·c; for
+/// threshold = 0 it is c_i/a_i.
+template <class Scalar>
+[[nodiscard]] Vector3<Scalar> shrink_implicit(const Vector3<Scalar>& c, const Vector3<Scalar>& a,
+                                              Scalar threshold) {
+  using std::abs;
+  using std::max;
+  using std::sqrt;
+  const Scalar excess = detail::positive_part(sqrt(c.squaredNorm()) - threshold);
+  Scalar rho = excess / max(a.x(), max(a.y(), a.z()));
+  const auto moving = excess > Scalar(0);
+  // A lane stops where its own step is below round-off, as a scalar run would: lanes
+  // and scalar give the same bits (batch.hpp).
+  auto active = moving && threshold > Scalar(0);
+  for (int i = 0; i < 60 && any_lane(active); ++i) {  // quadratic near the root
+    Scalar g = Scalar(-1), slope = Scalar(0);
+    for (int j = 0; j < 3; ++j) {
+      const Scalar q = a[j] * rho + threshold;
+      const Scalar t = c[j] * c[j] / (q * q);
+      g += t;
+      slope -= Scalar(2) * t * a[j] / q;
+    }
+    const Scalar step = where(active && slope < Scalar(0), g / slope, Scalar(0));
+    rho -= step;
+    active = active && abs(step) > Scalar(1e-15) * rho;
+  }
+  Vector3<Scalar> u;
+  for (int j = 0; j < 3; ++j)
+    u[j] = where(moving, c[j] * rho / (a[j] * rho + threshold), Scalar(0));
+  return u;
+}
+
 /// The translational washout and the quantities that made it.
 template <class Scalar>
 struct TranslationalWashout {

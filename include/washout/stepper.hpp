@@ -341,23 +341,24 @@ void step_corrected(const LawConstants<Scalar>& c, const CabState<Scalar>& x,
   fill_u(c, s, C_A, out);
 
   // Integration over h with the washout signals held (as GINTR holds YC), except that
-  // the excursion feedback inside a, −factor·β_A²·(p_v's r_c and ṙ_c terms) (β_A² or
-  // its floor), is taken implicitly: backward Euler in velocity, trapezoid in position.
-  // Exact for a constant acceleration and stable for any h (docs/errata.md, item 19).
-  const Vector3<Scalar> stiffness = tw.factor * tw.gain * c.pv.position;
-  const Vector3<Scalar> damping = tw.factor * tw.gain * c.pv.velocity;
-  const Vector3<Scalar> forcing =
-      out.cab_accel + stiffness.cwiseProduct(x.position) + damping.cwiseProduct(x.velocity);
+  // the excursion feedback inside a, the shrinkage of ξ = β_A² p_v + K_β C′β_A (β_A² or
+  // its floor), is taken implicitly at the step's end: backward Euler in velocity,
+  // trapezoid in position, v₁ = v + h(e + u), u = shrink(ξ₁), ξ₁ = ξ − hβ_A²K₂∘v −
+  // hD∘(e + u), D = β_A²(K₁ + (h/2)K₂), K₁, K₂ p_v's ṙ_c and r_c coefficients, e the rest
+  // of r̈_c.  Solved exactly by shrink_implicit: exact for a constant acceleration, stable
+  // for any h, and not alternating at the dead zone's edge (docs/errata.md, items 19, 28(g)).
   const Scalar half_h = h / Scalar(2);
-  const auto k_hh = (h * half_h) * stiffness.array();
-  const auto v = x.velocity.array();
-  Vector3<Scalar> v1 =
-      ((v * (Scalar(1) - k_hh) + h * (forcing.array() - stiffness.array() * x.position.array())) /
-       (Scalar(1) + h * damping.array() + k_hh))
-          .matrix();
+  const Vector3<Scalar> D = tw.gain * (c.pv.velocity + half_h * c.pv.position);
+  const Vector3<Scalar> e = out.cab_accel - tw.beta_err;
+  const Vector3<Scalar> xi_end = tw.xi - (h * tw.gain) * c.pv.position.cwiseProduct(x.velocity) -
+                                 h * D.cwiseProduct(e);
+  const Vector3<Scalar> u = shrink_implicit<Scalar>(
+      xi_end, (Scalar(1) + h * D.array()).matrix(), c.K_beta * out.aircraft.beta.norm());
+  Vector3<Scalar> v1 = x.velocity + h * (e + u);
   if (any_lane(c.accel_limit > Scalar(0))) {
     // The realised acceleration (v1 − v)/h within ±LawLimits::accel (law_limits.hpp).
     const Scalar dv = h * c.accel_limit;
+    const auto v = x.velocity.array();
     v1 = v1.array().max(v - dv).min(v + dv).matrix();
   }
   out.cab.position = x.position + half_h * (x.velocity + v1);
