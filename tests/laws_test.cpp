@@ -140,6 +140,33 @@ TEST(Laws, ShrinkFactorIsNeverNegative) {
   EXPECT_DOUBLE_EQ(shrink_factor(Vector3d(0.0, 4.0, 0.0), 1.0), 0.75);
 }
 
+// The implicit shrinkage (errata item 28(g)) against a direct minimisation of the convex
+// function it claims to minimise, ½uᵀdiag(a)u − c·u + R|u|; and, for an isotropic a, against
+// the closed form shrink(c)/a.
+TEST(Laws, ImplicitShrinkageMinimisesItsObjective) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int inside = 0;
+  for (int i = 0; i < 60; ++i) {
+    const Vector3d c = random_vector(rng, i % 5 == 0 ? 0.3 : 4.0);
+    const Vector3d a(1.0 + 60.0 * unit(rng), 1.0 + 3.0 * unit(rng), 1.0 + 400.0 * unit(rng) * unit(rng));
+    const double R = (i % 4 == 0) ? 0.0 : 2.0 * unit(rng);
+    auto objective = [&](const Vector3d& u) {
+      return 0.5 * u.dot(a.cwiseProduct(u)) - c.dot(u) + R * u.norm();
+    };
+    const Vector3d u = shrink_implicit(c, a, R);
+    inside += u.isZero(0.0);
+    EXPECT_EQ(u.isZero(0.0), c.norm() <= R) << i;
+    const Vector3d num = nelder_mead(objective, c.cwiseQuotient(a) + Vector3d(0.1, -0.1, 0.1), 1.0);
+    EXPECT_LE(objective(u), objective(num) + 1e-12 * std::max(1.0, std::abs(objective(num)))) << i;
+    EXPECT_EIGEN_NEAR(u, num, 1e-5);
+    const double alpha = a.x();
+    EXPECT_EIGEN_NEAR(shrink_implicit(c, Vector3d(Vector3d::Constant(alpha)), R),
+                      (shrink_factor(c, R) / alpha * c).eval(), 1e-14);
+  }
+  EXPECT_GT(inside, 0) << "no case inside the dead zone";
+}
+
 // p_v of eq. (2.93) against eq. (2.89) evaluated by quadrature, with ∂L/∂r = D r_c(τ)
 // and r_c(τ) from the extrapolation (2.91)–(2.92).
 TEST(Laws, PvMatchesQuadratureOfEq289) {

@@ -336,6 +336,36 @@ TEST(Stepper, CorrectedModeIsStableAtReportStepForEveryPreset) {
   }
 }
 
+// The excursion feedback with the shrinkage acting (K_β > 0, 0 < factor < 1) is stiff along
+// ξ, where the shrinkage passes a change at gain 1: taken with the factor frozen, its explicit
+// remainder made the cab's acceleration alternate from step to step at the dead zone's edge
+// (up to 1.2 ft/s² on JSBSim's holding pattern).  Solved through the shrinkage (errata item
+// 28(g)) the washout of a sustained acceleration is smooth: its velocity increments change
+// sign on a few steps, not on every other one, for h up to the report's 0.05 s.
+TEST(Stepper, ExcursionFeedbackDoesNotAlternateAtTheDeadZoneEdge) {
+  for (const double K_beta : {0.3, 1.0, 3.0}) {
+    for (const double h : {0.05, 0.02}) {
+      Parameters p = case_parameters("tracking-case3-T40", Mode::kCorrected, h);
+      p.K_beta = K_beta;
+      Stepperd s(p);
+      const AircraftSampled steady = level(Vector3d(20.0, 0, 0));
+      ASSERT_EQ(s.initialize(steady), Status::kOk);
+      const auto steps = static_cast<int>(std::lround(20.0 / h));
+      double v_before = 0.0, dv_before = 0.0;
+      int reversals = 0;
+      for (int i = 0; i < steps; ++i) {
+        ASSERT_EQ(s.step(steady), Status::kOk);
+        const double v = s.state().velocity.x(), dv = v - v_before;
+        reversals += dv * dv_before < 0.0;
+        v_before = v;
+        dv_before = dv;
+      }
+      EXPECT_LT(reversals, 0.05 * steps) << "K_beta " << K_beta << ", h " << h;
+      EXPECT_LT(s.state().position.norm(), 50.0);
+    }
+  }
+}
+
 TEST(Stepper, ListingDivergesWhereTheExplicitSchemeIsUnstable) {
   // tracking-case3-T40: h·εT³/(3d²) = 0.0107, so |β_A| = 20 ft/s² gives 4.3 > 2.
   const AircraftSampled steady = level(Vector3d(20.0, 0, 0));

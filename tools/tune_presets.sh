@@ -14,7 +14,9 @@
 # without it the turbulence's cab rates reverse on half the steps (docs/comparison.md).
 # hexapod-generic's first start is report-gantry's result, for both washouts: the machines
 # differ only in their limits, and a washout tuned for the larger one that stays inside the
-# smaller is a start BOBYQA from the row alone did not reach (0.851 against 0.892).
+# smaller is a start BOBYQA from the row alone did not reach (0.851 against 0.892).  Then
+# report-gantry is tuned again from hexapod-generic's result: that continuation can find a
+# better point on the training flights that is inside both (0.8628 against 0.8644 here).
 
 # Usage: tools/tune_presets.sh [WASHOUT_CLI] [EVALUATIONS] [STARTS]
 set -euo pipefail
@@ -29,14 +31,16 @@ hold=("$data/jsbsim/approach-touchdown.jsbsim.csv" "$data/jsbsim/holding.jsbsim.
       "$data/jsbsim/stall.jsbsim.csv")
 extensions=(--omega-floor-sq 0.1 --attitude-weight 1 --tilt-coordination 1 --rotation-scale 0.2
             --tilt-force-time 0.1)
-for machine in report-gantry hexapod-generic; do
+previous=
+for machine in report-gantry hexapod-generic report-gantry; do
   for algorithm in quasi-optimum classical; do
     out="$data/presets/tuned-$algorithm-$machine.json"
     start=(--preset landing-case2-stable --algorithm "$algorithm")
     [[ $algorithm == quasi-optimum ]] && start+=("${extensions[@]}")
-    [[ $machine == hexapod-generic ]] && start=(--preset-file "$data/presets/tuned-$algorithm-report-gantry.json")
+    [[ -n $previous ]] && start=(--preset-file "$data/presets/tuned-$algorithm-$previous.json")
     echo "== $algorithm on $machine -> ${out#"$here/../"}"
     "$cli" tune "${train[@]}" --hold-out "${hold[@]}" --machine "$machine" "${start[@]}" \
       --evaluations "$evaluations" --starts "$starts" -o "$out" 2> /dev/null
   done
+  previous=$machine
 done
