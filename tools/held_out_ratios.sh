@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # E/E_fixed of a preset file on each held-out flight (the order of docs/comparison.md:
-# approach to touchdown, holding pattern, turbulence, FlightGear turn) and their median:
+# approach to touchdown, holding pattern, stall, FlightGear turn) and their median:
 # the numbers issue 28's held-out clauses compare, without a whole judge run.
 # Usage: tools/held_out_ratios.sh PRESET_FILE MACHINE [REPLAY_OPTION...]  (options win over
 # the file's values, e.g. --attitude-horizon 0.25; WASHOUT_CLI names another build's CLI)
@@ -13,7 +13,7 @@ summary=$(mktemp)
 trap 'rm -f "$summary"' EXIT
 ratios=()
 for flight in jsbsim/approach-touchdown.jsbsim.csv jsbsim/holding.jsbsim.csv \
-              jsbsim/turbulence.jsbsim.csv flightgear/c172p-turn.udp.txt; do
+              jsbsim/stall.jsbsim.csv flightgear/c172p-turn.udp.txt; do
   format=(--format jsbsim)
   [[ $flight == flightgear/* ]] && format=(--format flightgear --h 0.008333333333333333)
   "$cli" replay "$here/../data/$flight" "${format[@]}" --preset-file "$preset" \
