@@ -82,38 +82,48 @@ template <class Scalar>
 
 /// The shrinkage solved implicitly: the u with u = factor(ξ)·ξ for ξ = c − (a − 1)∘u, a ≥ 1 per
 /// axis, i.e. the minimiser of ½uᵀdiag(a)u − c·u + threshold·|u| (strictly convex, so one
-/// solution; docs/errata.md item 28(g)).  u = 0 where |c| ≤ threshold; otherwise
-/// u_i = c_i ρ/(a_i ρ + threshold) with ρ = |u| the root of Σ c_i²/(a_i ρ + threshold)² = 1,
-/// a convex decreasing function of ρ: Newton from ρ = (|c| − threshold)/max a, where it is
-/// not negative, rises to the root without overshoot.  For a = 1 it is factor(c)·c; for
-/// threshold = 0 it is c_i/a_i.
+/// solution; docs/errata.md item 28(g)).  u = c_i/a_i for threshold = 0; u = 0 where
+/// |c| ≤ threshold; otherwise u_i = c_i ρ/(a_i ρ + threshold) with ρ = |u| the root of
+/// g(ρ) = Σ c_i²/(a_i ρ + threshold)² − 1, convex and decreasing, between (|c| − threshold)/max a
+/// and (|c| − threshold)/min a.  Newton starts at the root of the case a_i = ā for all i, with
+/// ā = |c|/|c/a| (exact when a is isotropic or threshold = 0), and is held above the lower end:
+/// from the right a Newton step of a convex decreasing function lands left of the root, from the
+/// left it rises to it without overshoot.
 template <class Scalar>
 [[nodiscard]] Vector3<Scalar> shrink_implicit(const Vector3<Scalar>& c, const Vector3<Scalar>& a,
                                               Scalar threshold) {
   using std::abs;
   using std::max;
   using std::sqrt;
-  const Scalar excess = detail::positive_part(sqrt(c.squaredNorm()) - threshold);
-  Scalar rho = excess / max(a.x(), max(a.y(), a.z()));
-  const auto moving = excess > Scalar(0);
+  const Vector3<Scalar> plain = c.cwiseQuotient(a);
+  const auto shrinks = threshold > Scalar(0);
+  if (!any_lane(shrinks)) return plain;
+  const Scalar norm = sqrt(c.squaredNorm());
+  const Scalar excess = detail::positive_part(norm - threshold);
+  const auto moving = shrinks && excess > Scalar(0);
+  const Scalar low = excess / max(a.x(), max(a.y(), a.z()));
+  Scalar rho = where(moving, excess * sqrt(plain.squaredNorm()) / norm, Scalar(0));
   // A lane stops where its own step is below round-off, as a scalar run would: lanes
   // and scalar give the same bits (batch.hpp).
-  auto active = moving && threshold > Scalar(0);
-  for (int i = 0; i < 60 && any_lane(active); ++i) {  // quadratic near the root
+  auto active = moving;
+  // Convergence is quadratic: after a step below 10⁻¹⁰ρ the error is at round-off.
+  for (int i = 0; i < 60 && any_lane(active); ++i) {
     Scalar g = Scalar(-1), slope = Scalar(0);
     for (int j = 0; j < 3; ++j) {
-      const Scalar q = a[j] * rho + threshold;
-      const Scalar t = c[j] * c[j] / (q * q);
+      const Scalar r = Scalar(1) / (a[j] * rho + threshold);
+      const Scalar t = c[j] * c[j] * r * r;
       g += t;
-      slope -= Scalar(2) * t * a[j] / q;
+      slope += t * a[j] * r;
     }
-    const Scalar step = where(active && slope < Scalar(0), g / slope, Scalar(0));
-    rho -= step;
-    active = active && abs(step) > Scalar(1e-15) * rho;
+    // slope is −g′/2: the Newton step ρ − g/g′ is ρ + g/(2·slope).
+    const Scalar next = max(rho + g / (Scalar(2) * slope), low);
+    const Scalar step = where(active, next - rho, Scalar(0));
+    rho += step;
+    active = active && abs(step) > Scalar(1e-10) * rho;
   }
   Vector3<Scalar> u;
   for (int j = 0; j < 3; ++j)
-    u[j] = where(moving, c[j] * rho / (a[j] * rho + threshold), Scalar(0));
+    u[j] = where(shrinks, where(moving, c[j] * rho / (a[j] * rho + threshold), Scalar(0)), plain[j]);
   return u;
 }
 

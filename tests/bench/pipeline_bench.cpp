@@ -31,7 +31,7 @@ using namespace washout;
 const std::vector<replay::Frame>& holding() {
   static const std::vector<replay::Frame> frames =
       replay::load_frames(std::string(WASHOUT_DATA_DIR) + "/jsbsim/holding.jsbsim.csv",
-                          std::nullopt, washout::replay::InputFormat::kJsbsim);
+                          std::nullopt, nullptr, washout::replay::InputFormat::kJsbsim);
   return frames;
 }
 

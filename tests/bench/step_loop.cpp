@@ -19,7 +19,7 @@ int pipeline_loop(long n, const std::string& machine_name) {
   if (!washout::find_builtin_machine(machine_name, machine)) return 2;
   const auto frames =
       washout::replay::load_frames(std::string(WASHOUT_DATA_DIR) + "/jsbsim/holding.jsbsim.csv",
-                                   std::nullopt, washout::replay::InputFormat::kJsbsim);
+                                   std::nullopt, nullptr, washout::replay::InputFormat::kJsbsim);
   washout::Pipeline<washout::Stepperd> p(
       washout::Stepperd(washout::find_preset("landing-case2-stable")->parameters(1.0 / 120)),
       machine);
