@@ -16,7 +16,8 @@
 # differ only in their limits, and a washout tuned for the larger one that stays inside the
 # smaller is a start BOBYQA from the row alone did not reach (0.851 against 0.892).  Then
 # report-gantry is tuned again from hexapod-generic's result: that continuation can find a
-# better point on the training flights that is inside both (0.8628 against 0.8644 here).
+# better point on the training flights that is inside both (0.8625 against 0.8644 here; this
+# time its second pass kept its start, so both machines have the same quasi-optimum file).
 
 # Usage: tools/tune_presets.sh [WASHOUT_CLI] [EVALUATIONS] [STARTS]
 set -euo pipefail
