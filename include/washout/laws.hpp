@@ -132,6 +132,7 @@ template <class Scalar>
 struct TranslationalWashout {
   Scalar gain;               ///< β_A², or its floor where larger
   Vector3<Scalar> xi;        ///< ξ = β_A² p_v + K_β C′(λ_c) β_A, inertial (eq. 2.97)
+  Scalar threshold;          ///< K_β |β_A|, the shrinkage's dead-zone radius
   Scalar factor;             ///< max(0, 1 − K_β β_A / ξ), the clipped shrinkage
   Vector3<Scalar> beta_err;  ///< factor·ξ = C′(λ_c) β, the sensed error in inertial axes
   Vector3<Scalar> a;         ///< washout signal a = r̈_c − r̈_A, ft/s²
@@ -157,7 +158,8 @@ template <class Scalar>
   const Scalar beta_A_sq = beta_A.squaredNorm();
   w.gain = max(beta_A_sq, beta_sq_floor);
   w.xi = w.gain * pv + K_beta * (C_c.transpose() * beta_A);
-  w.factor = shrink_factor(w.xi, K_beta * sqrt(beta_A_sq));
+  w.threshold = K_beta * sqrt(beta_A_sq);
+  w.factor = shrink_factor(w.xi, w.threshold);
   w.beta_err = w.factor * w.xi;
   w.a = w.beta_err + C_c.transpose() * alpha_A - a_A;
   return w;

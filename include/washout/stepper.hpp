@@ -353,7 +353,7 @@ void step_corrected(const LawConstants<Scalar>& c, const CabState<Scalar>& x,
   const Vector3<Scalar> xi_end = tw.xi - (h * tw.gain) * c.pv.position.cwiseProduct(x.velocity) -
                                  h * D.cwiseProduct(e);
   const Vector3<Scalar> u = shrink_implicit<Scalar>(
-      xi_end, (Scalar(1) + h * D.array()).matrix(), c.K_beta * out.aircraft.beta.norm());
+      xi_end, (Scalar(1) + h * D.array()).matrix(), tw.threshold);
   Vector3<Scalar> v1 = x.velocity + h * (e + u);
   if (any_lane(c.accel_limit > Scalar(0))) {
     // The realised acceleration (v1 − v)/h within ±LawLimits::accel (law_limits.hpp).
