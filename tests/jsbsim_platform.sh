@@ -28,7 +28,7 @@ for run in "20 report-gantry" "120 report-gantry" "20 hexapod-generic"; do
     --ready "$dir/$name.ready" 2> /dev/null &
   capture=$!
   for _ in $(seq 100); do [ -e "$dir/$name.ready" ] && break; sleep 0.1; done
-  "$cli" live --listen "127.0.0.1:$p" --format jsbsim --machine "$machine" \
+  "$cli" live --listen "127.0.0.1:$p" --format jsbsim --machine "$machine" --engage auto \
     --preset landing-case1-T10 --heading washout --send "127.0.0.1:$q" --idle-timeout 2 \
     > "$dir/$name.out" 2> "$dir/$name.err" &
   bridge=$!

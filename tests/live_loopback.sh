@@ -7,9 +7,11 @@
 #   4. SIGINT parks, then the bridge exits 0;
 #   5. the FlightGear stream recorded from a real run (data/flightgear/c172p-turn.udp.txt)
 #      gives the log of `washout replay --format flightgear` of the same file;
-#   6. the controls over their socket and by signal: --engage command stays parked until
-#      an engage datagram, status answers, estop stops, engage is then refused, SIGUSR1
-#      parks the machine home.
+#   6. the controls: --engage command (the default) stays parked until the owner's engage
+#      on its Unix socket (`washout control`); over UDP engage is refused, status answers,
+#      estop stops; neither a UDP park nor engage then releases it; the owner's park does,
+#      and SIGUSR1 parks the machine home.
+# Runs 1-5 send recorded streams faster than real time (up to some 250x): --max-time-factor 1000.
 # Usage: live_loopback.sh WASHOUT_CLI DATA_DIR TOOLS_DIR
 set -euo pipefail
 cli=$1 data=$2 tools=$3
@@ -20,7 +22,8 @@ trap 'rm -rf "$dir"' EXIT
 port=$((18200 + $$ % 4000))
 # --watchdog: the stream is sent faster than real time, and the sender may hiccup; a pause
 # beyond the default watchdog would otherwise (rightly) park the machine, and the log would differ.
-args=(--format jsbsim --machine report-gantry --preset landing-case1-stable --rate 60)
+args=(--format jsbsim --machine report-gantry --preset landing-case1-stable --rate 60 --engage auto
+      --max-time-factor 1000)
 
 "$cli" replay "$stream" --format jsbsim --machine report-gantry --preset landing-case1-stable \
   -o "$dir/offline.csv" > /dev/null
@@ -74,7 +77,7 @@ h=0.008333333333333333
 "$cli" replay "$fg" --format flightgear --h $h --machine report-gantry \
   --preset landing-case1-stable -o "$dir/fg-offline.csv" > /dev/null
 args=(--format flightgear --h $h --machine report-gantry --preset landing-case1-stable --watchdog 1.5
-      --idle-timeout 2)
+      --idle-timeout 2 --engage auto --max-time-factor 1000)
 live flightgear
 python3 "$tools/udp/replay.py" "$fg" "127.0.0.1:$port" --rate 1000
 wait "$pid"
@@ -84,8 +87,9 @@ echo "5: FlightGear stream: log equal to the offline replay ($(($(wc -l < "$dir/
 # 6: the controls.
 port=$((port + 2))
 ctl=$((port + 1))
+owner="$dir/owner.sock"
 args=(--format jsbsim --machine report-gantry --preset landing-case1-stable --rate 60)
-ask() {  # ask WORD: one control datagram, its one-line answer
+ask() {  # ask WORD: one control datagram over UDP, its one-line answer
   python3 - "$ctl" "$1" << 'PY'
 import socket, sys
 s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
@@ -99,22 +103,32 @@ expect() {  # expect WORD PATTERN
   answer=$(ask "$1")
   grep -q "$2" <<< "$answer" || { echo "control $1: '$answer' has no '$2'"; exit 1; }
 }
-live controls --engage command --control "127.0.0.1:$ctl" --watchdog 1 --idle-timeout 3
+live controls --control "127.0.0.1:$ctl" --owner "$owner" --watchdog 1 --idle-timeout 3
 python3 "$tools/udp/replay.py" "$stream" "127.0.0.1:$port" --rate 120 --stop-after 840 &
 sender=$!
 sleep 1
+[[ $(stat -c %a "$owner") == 600 ]] || { echo "the owner socket is not mode 0600"; exit 1; }
 expect status "state=parked"
-expect engage "^ok engage"
-sleep 3
+expect engage "^refused: engage needs the owner"
+sleep 0.5
+expect status "pipeline=parked"
+"$cli" control "$owner" engage | grep -q "^ok engage" || { echo "owner engage failed"; exit 1; }
+sleep 2.5
 expect status "pipeline=\(engaging\|running\)"
 expect estop "^ok estop"
 sleep 1
 expect status "state=stopped"
 expect engage "^refused"
+expect park "^refused: park needs the owner"
+reply=$("$cli" control "$owner" engage) && { echo "owner engage while stopped: exit 0"; exit 1; }
+grep -q "^refused: stopped" <<< "$reply" || { echo "engage while stopped: '$reply'"; exit 1; }
+expect status "state=stopped"
+"$cli" control "$owner" park | grep -q "^ok park" || { echo "owner park failed"; exit 1; }
 kill -USR1 "$pid"
 wait "$sender"
 wait "$pid" || { echo "the bridge did not exit 0"; exit 1; }
-for line in "engage commanded" "engaged at" "emergency stop" "stopped: parking" "machine at its park pose"; do
-  grep -q "$line" "$dir/controls.err" || { cat "$dir/controls.err"; echo "no '$line'"; exit 1; }
+[[ ! -e $owner ]] || { echo "the owner socket was left behind"; exit 1; }
+for line in "engage commanded (owner socket)" "engaged at" "emergency stop (127.0.0.1:" "stopped: parking (owner socket)" "machine at its park pose" "control refused (127.0.0.1:"; do
+  grep -qF "$line" "$dir/controls.err" || { cat "$dir/controls.err"; echo "no '$line'"; exit 1; }
 done
-echo "6: controls by datagram and signal: engage, status, estop (engage refused), park"
+echo "6: controls: the owner's engage and release on its socket (mode 0600), estop and status over UDP, engage and park over UDP refused, SIGUSR1 parks"

@@ -27,6 +27,16 @@ std::vector<std::string> datagrams() {
   return lines;
 }
 
+// The host's source (the bridge pins the first that streams) and options that engage on
+// the first frame, as the tests of the law's side want (the CLI's default is the owner's
+// engage: Live.OnlyTheOwnerEngagesAndReleases).
+const live::Source kHost{0x7f000001U, 5600};
+live::Options auto_options() {
+  live::Options o;
+  o.engage = live::Engage::kAuto;
+  return o;
+}
+
 Parameters preset(double h) {
   return find_preset("landing-case1-stable")->parameters(h);
 }
@@ -52,14 +62,14 @@ std::string offline_rows(const Machine& m) {
 // Feeds `lines` a host frame time apart, ticking the platform after each, and records
 // the command after every pipeline step.
 struct Feed {
-  explicit Feed(const Machine& m, live::Options o = {})
+  explicit Feed(const Machine& m, live::Options o = auto_options())
       : machine(m), sink(log), bridge(at_120_hz(o), m, factory(m), &sink) {}
   static live::Options at_120_hz(live::Options o) {
     o.rate = 120.0;
     return o;
   }
   void send(const std::string& d) {
-    bridge.receive(d, now);
+    bridge.receive(d, now, kHost);
     record();
   }
   void frame_time() {  // the platform ticks at the host's 120 Hz
@@ -164,7 +174,7 @@ class LiveOnMachine : public ::testing::TestWithParam<Machine> {};
 // within its limits, all the way to neutral; when frames come back it engages anew.
 TEST_P(LiveOnMachine, WatchdogParksWhenTheStreamStops) {
   const Machine& m = GetParam();
-  live::Options o;
+  live::Options o = auto_options();
   o.watchdog = 0.5;
   Feed f(m, o);
   const std::vector<std::string> lines = datagrams();
@@ -210,7 +220,7 @@ INSTANTIATE_TEST_SUITE_P(Builtin, LiveOnMachine,
 TEST_P(LiveOnMachine, FlightgearFlightIsTheOfflineReplay) {
   const Machine& m = GetParam();
   const std::string file = std::string(WASHOUT_DATA_DIR) + "/flightgear/c172p-turn.udp.txt";
-  live::Options o;
+  live::Options o = auto_options();
   o.format = live::HostFormat::kFlightgear;
   o.h = 1.0 / 120.0;
   o.watchdog = 1.5;  // FlightGear's first frames are up to 1 s apart
@@ -224,7 +234,7 @@ TEST_P(LiveOnMachine, FlightgearFlightIsTheOfflineReplay) {
     if (frames > 0) gaps += static_cast<std::size_t>(std::lround((t - last_t) / *o.h)) - 1;
     f.now += t - last_t;  // in real time
     last_t = t;
-    f.bridge.receive(l + "\n", f.now);
+    f.bridge.receive(l + "\n", f.now, kHost);
     (void)f.bridge.tick(f.now);
     ++frames;
   }
@@ -299,12 +309,12 @@ TEST(Live, PausedHostFreezesAndResumes) {
 TEST(Live, FrameRateChangeIsReportedAndFilled) {
   const Machine m = report_gantry();
   std::ostringstream events;
-  live::Bridge b({}, m, factory(m), nullptr, &events);
+  live::Bridge b(auto_options(), m, factory(m), nullptr, &events);
   const std::vector<std::string> lines = datagrams();
   double now = 0;
   for (std::size_t i = 0; i < lines.size(); ++i) {
     if (i > 2000 && i < 4000 && i % 2 == 1) continue;  // 60 Hz
-    b.receive(lines[i], now += 1.0 / 120);
+    b.receive(lines[i], now += 1.0 / 120, kHost);
     (void)b.tick(now);
   }
   EXPECT_EQ(b.counts().rate_changes, 2U);
@@ -422,19 +432,19 @@ TEST(Live, PlatformPacketsCarryTheCommand) {
 TEST(Live, HostTimeJumpParksAndEngagesAnew) {
   const Machine m = report_gantry();
   std::ostringstream events;
-  live::Bridge b({}, m, factory(m), nullptr, &events);
+  live::Bridge b(auto_options(), m, factory(m), nullptr, &events);
   const std::vector<std::string> lines = datagrams();
   double now = 0;
   for (std::size_t i = 0; i < 3000; ++i) {
-    b.receive(lines[i], now += 1.0 / 120);
+    b.receive(lines[i], now += 1.0 / 120, kHost);
     (void)b.tick(now);
   }
-  b.receive(lines[9000], now += 1.0 / 120);  // 50 s later in host time
+  b.receive(lines[9000], now += 1.0 / 120, kHost);  // 50 s later in host time
   EXPECT_EQ(b.counts().jumps, 1U);
   EXPECT_EQ(b.counts().filled, 0U);
   EXPECT_EQ(b.pipeline_state(), MachineState::kParking);
   for (std::size_t i = 9001; b.pipeline_state() != MachineState::kEngaging && i < 10000; ++i) {
-    b.receive(lines[i], now += 1.0 / 120);
+    b.receive(lines[i], now += 1.0 / 120, kHost);
     (void)b.tick(now);
   }
   EXPECT_EQ(b.pipeline_state(), MachineState::kEngaging) << events.str();
@@ -458,7 +468,7 @@ TEST(Live, InterruptParksThenEnds) {
 }
 
 TEST(Live, OptionsAreValidated) {
-  live::Options o;
+  live::Options o = auto_options();
   o.rate = 0;
   EXPECT_THROW(live::Bridge(o, report_gantry(), factory(report_gantry())), std::invalid_argument);
   o = {};
@@ -491,7 +501,7 @@ struct PlatformRun {
 };
 
 PlatformRun run_platform(const Machine& m, const Adversary& a, double rate, double seconds,
-                         live::Options o = {}) {
+                         live::Options o = auto_options()) {
   o.rate = rate;
   std::ostringstream events;
   live::Bridge b(o, m, factory(m), nullptr, &events);
@@ -538,7 +548,7 @@ PlatformRun run_platform(const Machine& m, const Adversary& a, double rate, doub
        ++k) {
     const double now = double(k) * tick;
     while (next < arrivals.size() && arrivals[next].wall <= now)
-      b.receive(arrivals[next++].datagram, now);
+      b.receive(arrivals[next++].datagram, now, kHost);
     (void)b.tick(now);
     if (next < arrivals.size()) run.starved_while_streaming = b.counts().starved;
     run.packets.push_back(b.command());
@@ -634,17 +644,17 @@ TEST(Live, TwentyHertzHostIsPlayedSmoothlyAtSixty) {
 // not come (the watchdog's default is one frame interval + 0.1 s).
 TEST(Live, SilenceParksWithinATenthOfASecond) {
   const Machine m = report_gantry();
-  live::Options o;
+  live::Options o = auto_options();
   o.rate = 60.0;
   live::Bridge b(o, m, factory(m), nullptr, nullptr);
   const std::vector<std::string> lines = datagrams();
   double now = 0, last_frame = 0;
   std::size_t i = 1;
-  b.receive(lines[0], now);
+  b.receive(lines[0], now, kHost);
   for (long k = 0; k < 60 * 30; ++k) {
     now = double(k) / 60.0;
     while (i < 6 * 20 * 20 && 0.05 * double(i / 6) <= now) {  // 20 s at 20 Hz
-      b.receive(lines[i], now);
+      b.receive(lines[i], now, kHost);
       last_frame = now;
       i += 6;
     }
@@ -660,7 +670,7 @@ TEST(Live, SilenceParksWithinATenthOfASecond) {
 // ignores the host; engage is refused until park; park takes it home; engage engages.
 TEST_P(LiveOnMachine, EmergencyStopHoldsThenParkParks) {
   const Machine& m = GetParam();
-  live::Options o;
+  live::Options o = auto_options();
   o.rate = 100.0;
   live::Bridge b(o, m, factory(m), nullptr, nullptr);
   const std::vector<std::string> lines = datagrams();
@@ -669,29 +679,29 @@ TEST_P(LiveOnMachine, EmergencyStopHoldsThenParkParks) {
   double now = 0;
   auto run_for = [&](double seconds) {
     for (double end = now + seconds; now < end; now += 0.01) {
-      for (int k = 0; k < 1 + (i == 0); ++k) b.receive(lines[i++ % lines.size()], now);
+      for (int k = 0; k < 1 + (i == 0); ++k) b.receive(lines[i++ % lines.size()], now, kHost);
       (void)b.tick(now);
       q.push_back(b.command().actuators);
     }
   };
   run_for(20.0);
   ASSERT_EQ(b.state(), MachineState::kRunning);
-  EXPECT_EQ(b.control("estop"), "ok estop");
+  EXPECT_EQ(b.control("estop", live::Authority::kOwner, "test"), "ok estop");
   run_for(3.0);
   EXPECT_EQ(b.state(), MachineState::kStopped);
   const Vector6d held = b.command().actuators;
   run_for(1.0);
   EXPECT_EQ(b.command().actuators, held) << "not at rest while stopped";
-  EXPECT_EQ(b.control("engage").rfind("refused", 0), 0U);
-  EXPECT_EQ(b.control("park"), "ok park");
+  EXPECT_EQ(b.control("engage", live::Authority::kOwner, "test").rfind("refused", 0), 0U);
+  EXPECT_EQ(b.control("park", live::Authority::kOwner, "test"), "ok park");
   run_for(m.park_time + 1.0);
   EXPECT_EQ(b.state(), MachineState::kParked);
   EXPECT_EQ(b.command().actuators, test::actuators_of(m, Pose{}));
-  EXPECT_EQ(b.control("engage"), "ok engage: on the next frame");
+  EXPECT_EQ(b.control("engage", live::Authority::kOwner, "test"), "ok engage: on the next frame");
   run_for(1.0);
   EXPECT_EQ(b.pipeline_state(), MachineState::kEngaging);
-  EXPECT_EQ(b.control("warp").rfind("refused", 0), 0U);
-  EXPECT_NE(b.control("status").find("state="), std::string::npos);
+  EXPECT_EQ(b.control("warp", live::Authority::kOwner, "test").rfind("refused", 0), 0U);
+  EXPECT_NE(b.control("status", live::Authority::kOwner, "test").find("state="), std::string::npos);
   const test::MachineLimits l = test::limits_of(m);
   test::expect_within(q, l.lo, l.hi, l.v_max, l.a_max, 0.01);
 }
@@ -699,7 +709,7 @@ TEST_P(LiveOnMachine, EmergencyStopHoldsThenParkParks) {
 // --on-pause park: the host's pause parks; its time moving on engages anew.
 TEST(Live, PauseParksWhenAsked) {
   const Machine m = report_gantry();
-  live::Options o;
+  live::Options o = auto_options();
   o.on_pause = live::OnPause::kPark;
   const PlatformRun run = run_platform(m, {1.0, 0.0, 1, 0.0, 0.0, false, 10.0}, 60.0, 20.0, o);
   EXPECT_NE(run.events.find("parking: host paused"), std::string::npos) << run.events;

@@ -83,7 +83,7 @@ run() {  # run NAME MACHINE RATE SCENARIO: writes $dir/NAME.result
     > "$dir/$name.adversary" 2>&1 &
   sender=$!
   sleep 1
-  "$cli" live --listen "127.0.0.1:$p" --format jsbsim --machine "$machine" \
+  "$cli" live --listen "127.0.0.1:$p" --format jsbsim --machine "$machine" --engage auto \
     --preset landing-case1-T10 --heading washout --send "127.0.0.1:$q" --rate "$rate" \
     --idle-timeout 2 > "$dir/$name.out" 2> "$dir/$name.err"
   rc=$?

@@ -79,6 +79,39 @@ namespace detail {
   return scale * a_ned;
 }
 
+/// The plausibility ranges of a host's frame: what no flight gives, so that a frame
+/// beyond them is corrupt or hostile, not motion (the live bridge refuses it).  Chosen
+/// wide of every aircraft: Euler angles as hosts publish them (φ, ψ within ±2π, θ within
+/// ±π/2 and 0.01 rad of rounding), body rates up to 20 rad/s (1 146 °/s, past any roll
+/// rate flown), inertial acceleration up to 30 g on each axis (past what a crew survives),
+/// gravity within 0.5…2 standard g, host time within ±1e10 s.
+struct Plausible {
+  static constexpr double kAngle = 2.0 * M_PI;
+  static constexpr double kPitch = 0.5 * M_PI + 0.01;
+  static constexpr double kRate = 20.0;                           ///< rad/s
+  static constexpr double kAcceleration = 30.0 * kStandardGravity;  ///< ft/s²
+  static constexpr double kGravityMin = 0.5 * kStandardGravity, kGravityMax = 2.0 * kStandardGravity;
+  static constexpr double kTime = 1e10;  ///< s
+};
+
+/// The first field of a frame outside Plausible's ranges ("phi", "q", "accel_z", "t",
+/// "gravity", …), or nullptr if it is plausible.  Non-finite values are outside.
+[[nodiscard]] inline const char* implausible(double t, const AircraftSampled& s, double gravity) {
+  auto within = [](double v, double r) { return std::abs(v) <= r; };  // false for NaN
+  if (!within(t, Plausible::kTime)) return "t";
+  if (!within(s.attitude.phi, Plausible::kAngle)) return "phi";
+  if (!within(s.attitude.theta, Plausible::kPitch)) return "theta";
+  if (!within(s.attitude.psi, Plausible::kAngle)) return "psi";
+  static constexpr const char* kRates[] = {"p", "q", "r"};
+  static constexpr const char* kAccels[] = {"accel_x", "accel_y", "accel_z"};
+  for (int i = 0; i < 3; ++i) {
+    if (!within(s.omega[i], Plausible::kRate)) return kRates[i];
+    if (!within(s.accel[i], Plausible::kAcceleration)) return kAccels[i];
+  }
+  if (!(gravity >= Plausible::kGravityMin && gravity <= Plausible::kGravityMax)) return "gravity";
+  return nullptr;
+}
+
 /// One frame as JSBSim publishes it: attitude/{phi,theta,psi}-rad, velocities/{p,q,r}-rad_sec,
 /// accelerations/a-pilot-{x,y,z}-ft_sec2 and accelerations/gravity-ft_sec2.
 [[nodiscard]] inline AircraftSampled sample_from_jsbsim(const Vector3d& euler_rad,

@@ -29,6 +29,7 @@ std::unique_ptr<Command> score_command();
 std::unique_ptr<Command> optimum_command();
 std::unique_ptr<Command> judge_command();
 std::unique_ptr<Command> live_command();
+std::unique_ptr<Command> control_command();
 std::unique_ptr<Command> convert_command();
 std::unique_ptr<Command> presets_command();
 std::unique_ptr<Command> machines_command();

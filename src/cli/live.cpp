@@ -22,8 +22,9 @@ namespace {
 // The live bridge (src/live): the host's frames over UDP through the one pipeline, the
 // platform's commands out at its rate; counts and latency printed at the end.
 int cmd_live(const washout::live::Options& options, const washout::live::Endpoints& endpoints,
+             const std::vector<std::string>& allow_from,
              const washout::live::PlatformOutput& output, const std::string& send,
-             const ParameterOptions& po, const std::string& log_path) {
+             const ParameterOptions& po, const std::string& log_path, std::size_t log_rows) {
   const std::optional<washout::Machine> machine = po.required_machine("the live bridge drives one");
   const std::string algorithm = po.algorithm();
   // Checked now, at a nominal step, so that a bad option fails before any frame.
@@ -33,17 +34,20 @@ int cmd_live(const washout::live::Options& options, const washout::live::Endpoin
                            "live");
   };
   std::ofstream log_file;
-  std::optional<washout::replay::CsvSink> log;
+  std::optional<washout::replay::CsvSink> csv;
+  std::optional<washout::live::LimitedSink> log;
   if (!log_path.empty()) {
     log_file.open(log_path, std::ios::binary | std::ios::trunc);
     if (!log_file) throw std::runtime_error("--log " + log_path + ": cannot open");
-    log.emplace(log_file);
+    csv.emplace(log_file);
+    log.emplace(*csv, log_rows);
   }
   washout::live::Bridge bridge(options, *machine, factory, log ? &*log : nullptr, &std::cerr);
   const std::unique_ptr<washout::live::PlatformEncoder> encoder =
       washout::live::make_encoder(output, *machine);
   std::unique_ptr<washout::live::PlatformSink> sink;
-  if (!output.serial.empty() || !send.empty()) sink = washout::live::make_sink(output, send);
+  if (!output.serial.empty() || !send.empty())
+    sink = washout::live::make_sink(output, send, 1.0 / options.rate);
   if (!output.serial.empty()) {
     // A serial write blocks the tick: the packets must fit the line's rate (10 bits a byte).
     const std::size_t bytes = encoder->encode(0, bridge.command()).size();
@@ -55,10 +59,19 @@ int cmd_live(const washout::live::Options& options, const washout::live::Endpoin
   const std::string to = !output.serial.empty() ? output.serial + " (serial)"
                          : send.empty()         ? std::string("nowhere (no --send)")
                                                 : send;
-  std::fprintf(stderr, "washout live: listening on %s (%s), machine %s, %g Hz %s packets to %s\n",
+  std::string allowed = "loopback";
+  for (const std::string& a : allow_from) allowed += ", " + a;
+  std::fprintf(stderr,
+               "washout live: listening on %s (%s), machine %s, %g Hz %s packets to %s; sources "
+               "taken: %s; host %s; engage %s; owner %s\n",
                endpoints.listen.c_str(),
                options.format == washout::live::HostFormat::kJsbsim ? "jsbsim" : "flightgear",
-               machine->name.c_str(), options.rate, output.format.c_str(), to.c_str());
+               machine->name.c_str(), options.rate, output.format.c_str(), to.c_str(),
+               allowed.c_str(),
+               options.host ? options.host->to_string().c_str() : "the first to stream",
+               options.engage == washout::live::Engage::kAuto ? "auto" : "by the owner",
+               endpoints.owner.empty() ? "by signal (SIGUSR2 engage, SIGUSR1 park)"
+                                       : endpoints.owner.c_str());
   washout::live::run(bridge, options, endpoints, *encoder, sink.get());
   log_file.flush();
   const washout::live::Counts& n = bridge.counts();
@@ -67,10 +80,17 @@ int cmd_live(const washout::live::Options& options, const washout::live::Endpoin
       "duplicate %zu, late %zu, paused %zu, ignored %zu (of the frames: off-step %zu, refused "
       "%zu); steps filled %zu, without a frame %zu; time jumps %zu; frame-rate changes %zu; "
       "off real time %zu; watchdog parks %zu; controls %zu; packets sent %zu, limited at the "
-      "tick %zu, starved %zu\n",
+      "tick %zu, starved %zu; foreign %zu, implausible %zu, labels refused %zu, step refused "
+      "%zu, ahead of the wall clock %zu, controls refused %zu, late writes %zu, event lines "
+      "dropped %zu\n",
       n.datagrams, n.frames, n.labels, n.garbage, n.truncated, n.unlabelled, n.duplicate, n.late,
       n.paused, n.ignored, n.off_step, n.refused, n.filled, n.idle_steps, n.jumps, n.rate_changes,
-      n.not_real_time, n.watchdog_parks, n.controls, n.commands, n.limited, n.starved);
+      n.not_real_time, n.watchdog_parks, n.controls, n.commands, n.limited, n.starved, n.foreign,
+      n.implausible, n.labels_refused, n.bad_step, n.ahead, n.controls_refused, n.late_writes,
+      n.events_dropped);
+  if (log && log->rows() > log->max_rows())
+    std::printf("the log stopped at %zu rows (--log-max-rows): %zu not written\n", log->max_rows(),
+                log->rows() - log->max_rows());
   const washout::live::Percentiles l = washout::live::percentiles(bridge.latencies());
   std::printf(
       "latency, frame received to the first packet that carries it: p50 %.3f ms, p99 %.3f ms, "
@@ -78,6 +98,22 @@ int cmd_live(const washout::live::Options& options, const washout::live::Endpoin
       1e3 * l.p50, 1e3 * l.p99, 1e3 * l.max, bridge.latencies().size());
   if (!log_path.empty()) std::printf("wrote %s\n", log_path.c_str());
   return 0;
+}
+
+// --host ADDR[:PORT]: a numeric IPv4 address, and a port (0 or none: any port of it).
+live::Source host_source(const std::string& text) {
+  const std::size_t colon = text.find(':');
+  const live::Network n = live::Network::parse(text.substr(0, colon));
+  if (n.mask != 0xffffffffU) throw std::invalid_argument("--host " + text + ": one address, not a network");
+  live::Source s{n.address, 0};
+  if (colon != std::string::npos) {
+    const std::string port = text.substr(colon + 1);
+    if (port.empty() || port.size() > 5 || port.find_first_not_of("0123456789") != std::string::npos ||
+        std::stoi(port) > 65535)
+      throw std::invalid_argument("--host " + text + ": the port is not 0-65535");
+    s.port = static_cast<std::uint16_t>(std::stoi(port));
+  }
+  return s;
 }
 
 class Live : public Command {
@@ -94,8 +130,8 @@ class Live : public Command {
         ->check(CLI::IsMember({"jsbsim", "flightgear"}));
     live->add_option("--send", send_, "HOST:PORT the platform's packets go to (UDP)");
     live->add_option("--rate", live_.rate,
-                     "the platform's tick: packets per second, up to 10000 (default 60)")
-        ->check(CLI::Range(1e-3, 1e4));
+                     "the platform's tick: packets per second, 1 to 10000 (default 60)")
+        ->check(CLI::Range(live::kMinRate, live::kMaxRate));
     live->add_option("--platform-format", output_.format,
                      "csv (text), binary (little-endian), template (--template), motion4sim "
                      "(Direct Motion Mode frame) or maestro (Pololu Maestro Set Target); "
@@ -133,26 +169,46 @@ class Live : public Command {
                      "a serial device for the packets instead of --send (raw, 8N1)");
     live->add_option("--baud", output_.baud, "the serial port's rate (default 115200)");
     live->add_option("--log", log_, "CSV of every frame stepped (the replay's columns)");
+    live->add_option("--log-max-rows", log_rows_,
+                     "the log stops after N rows (default 2000000: 4.6 h at 120 Hz)")
+        ->check(CLI::PositiveNumber);
     live->add_option("--idle-timeout", live_.idle_timeout,
                      "end the run, parked, after S seconds without a frame")
         ->check(CLI::PositiveNumber);
     live->add_option("--watchdog", live_.watchdog,
-                     "park when the host is silent for S seconds (default: the longest wait for a "
-                     "frame among the first 9, at least one frame interval, + 0.1 s)")
-        ->check(CLI::PositiveNumber);
+                     "park when the host is silent for S seconds, at most 2 (default: the longest "
+                     "wait for a frame among the first 9, at least one frame interval, + 0.1 s, "
+                     "at most 0.5 s)")
+        ->check(CLI::Range(1e-3, live::kMaxWatchdog));
     live->add_option("--delay", live_.delay,
-                     "the platform plays the law's poses back S seconds behind the newest "
-                     "(default: that longest wait + one tick + 0.01 s)")
-        ->check(CLI::PositiveNumber);
+                     "the platform plays the law's poses back S seconds behind the newest, at "
+                     "most 1 (default: that longest wait, at most 0.25 s, + one tick + 0.01 s)")
+        ->check(CLI::Range(1e-3, live::kMaxDelay));
+    live->add_option("--max-time-factor", live_.max_time_factor,
+                     "park when host time runs more than F times the wall clock since the "
+                     "engagement, plus the watchdog and 0.5 s (default 3; 1-10000: a recorded "
+                     "stream replayed faster than real time needs more)")
+        ->check(CLI::Range(1.0, 1e4));
     live->add_option("--on-pause", on_pause_, "what a host's pause does: hold (default) or park")
         ->check(CLI::IsMember({"hold", "park"}));
     live->add_option("--engage", engage_,
-                     "auto (default: on the first frame, and after every park) or command (only "
-                     "after an engage control)")
+                     "command (default: only after the owner's engage, and again after every "
+                     "park) or auto (on the first frame, and after every park)")
         ->check(CLI::IsMember({"auto", "command"}));
     live->add_option("--control", endpoints_.control,
-                     "HOST:PORT for control datagrams: engage, park, estop, status (each "
-                     "answered with one line)");
+                     "HOST:PORT for control datagrams from allowed sources: estop and status "
+                     "(answered with one line); engage and park need the owner");
+    live->add_option("--owner", endpoints_.owner,
+                     "PATH: the owner's Unix socket (created mode 0600, removed at the end): "
+                     "engage, park (releases an estop), estop, status; `washout control PATH "
+                     "COMMAND` sends one");
+    live->add_option("--allow-from", allow_from_,
+                     "ADDR[/BITS],...: sources beyond loopback that may send frames and "
+                     "controls; needed to --listen or --control on a non-loopback address")
+        ->delimiter(',');
+    live->add_option("--host", host_,
+                     "ADDR[:PORT]: the one host whose frames are taken (default: the first "
+                     "source to stream is pinned)");
     live->add_option("--status", live_.status_interval,
                      "a status line on stderr every S seconds (default 0: none)")
         ->check(CLI::NonNegativeNumber);
@@ -167,7 +223,11 @@ class Live : public Command {
         "Host time orders frames and detects pauses, jumps and a host off real time (reported); "
         "it never sets the machine's speed.  Silence beyond --watchdog parks on the next tick. "
         "Signals: SIGINT/SIGTERM park, then exit; SIGUSR1 park; SIGUSR2 engage; SIGQUIT "
-        "emergency stop (hold within the limits until park).  docs/hosts.md has the packets.");
+        "emergency stop (hold within the limits until the owner's park).  Only the first host "
+        "to stream (or --host) moves the seat; estop and status come from any allowed source, "
+        "engage and the estop's release only from the owner (--owner socket, signals).  A "
+        "software estop is a second line: a hardware normally-closed e-stop within the rider's "
+        "reach is required.  docs/hosts.md has the packets and the threat model.");
       options_.add_to(*live);
       return live;
   }
@@ -186,20 +246,50 @@ class Live : public Command {
     live_.h = options_.step();
     live_.on_pause = on_pause_ == "park" ? live::OnPause::kPark : live::OnPause::kHold;
     live_.engage = engage_ == "command" ? live::Engage::kCommand : live::Engage::kAuto;
-    return cmd_live(live_, endpoints_, output_, send_, options_, log_);
+    for (const std::string& a : allow_from_) live_.allow.push_back(live::Network::parse(a));
+    if (!host_.empty()) live_.host = host_source(host_);
+    return cmd_live(live_, endpoints_, allow_from_, output_, send_, options_, log_, log_rows_);
   }
 
  private:
   live::Options live_;
   live::Endpoints endpoints_;
   ParameterOptions options_;
-  std::string format_, log_, on_pause_ = "hold", engage_ = "auto", send_;
+  std::string format_, log_, on_pause_ = "hold", engage_ = "command", send_, host_;
+  std::vector<std::string> allow_from_;
+  std::size_t log_rows_ = 2000000;
   live::PlatformOutput output_;
   std::vector<double> pose_range_, maestro_pulse_;
+};
+
+// washout control PATH COMMAND: one control to a bridge's owner socket, its reply printed.
+class Control : public Command {
+ public:
+  CLI::App* add(CLI::App& app) override {
+    CLI::App* c = app.add_subcommand(
+        "control", "the owner's control of a running `washout live --owner PATH`: one command");
+    c->add_option("socket", path_, "the bridge's --owner PATH")->required();
+    c->add_option("command", command_, "engage, park (releases an estop), estop or status")
+        ->required()
+        ->check(CLI::IsMember({"engage", "park", "estop", "status"}));
+    c->add_option("--timeout", timeout_, "seconds to wait for the reply (default 2)")
+        ->check(CLI::Range(0.01, 60.0));
+    return c;
+  }
+  int run() override {
+    const std::string reply = live::owner_control(path_, command_, timeout_);
+    std::printf("%s\n", reply.c_str());
+    return reply.rfind("ok", 0) == 0 || reply.rfind("washout status", 0) == 0 ? 0 : 1;
+  }
+
+ private:
+  std::string path_, command_;
+  double timeout_ = 2.0;
 };
 
 }  // namespace
 
 std::unique_ptr<Command> live_command() { return std::make_unique<Live>(); }
+std::unique_ptr<Command> control_command() { return std::make_unique<Control>(); }
 
 }  // namespace washout::cli

@@ -37,6 +37,10 @@ Decoded Decoder::decode(std::string_view datagram) {
   const std::string_view text = without_newline(datagram);
   io::split_cells(text, cells_);
   if (format_ == HostFormat::kJsbsim && !cells_.empty() && cells_[0] == kLabelsTag) {
+    if (labels_locked_) {
+      d.kind = Decoded::Kind::kLabelsRefused;
+      return d;
+    }
     std::vector<std::string> names(cells_.begin() + 1, cells_.end());
     std::string missing;
     columns_ = replay::JsbsimColumns::find(names, &missing);
@@ -72,11 +76,13 @@ Decoded Decoder::decode(std::string_view datagram) {
   if (format_ == HostFormat::kFlightgear) d.paused = number(11) != 0.0;
   // Gravity is positive: FlightGear sends frames of zeros, gravity included, while its
   // flight model starts.
-  if (bad || (c.g && !(number(*c.g) > 0.0))) {
+  const double gravity = c.g ? number(*c.g) : kStandardGravity;
+  if (bad || !(gravity > 0.0)) {
     d.kind = Decoded::Kind::kGarbage;
     return d;
   }
-  d.kind = Decoded::Kind::kFrame;
+  d.kind = hosts::implausible(d.frame.t, d.frame.sample, gravity) ? Decoded::Kind::kImplausible
+                                                                   : Decoded::Kind::kFrame;
   return d;
 }
 
@@ -117,14 +123,22 @@ void Options::validate() const {
                                   io::format_double(v));
     }
   };
-  if (h) positive("h", *h);
-  positive("rate", rate);
-  if (rate > 10000) throw std::invalid_argument("rate must be at most 10000 Hz");
-  if (delay) positive("delay", *delay);
-  if (watchdog) positive("watchdog", *watchdog);
+  auto within = [](const char* field, double v, double lo, double hi, const char* unit) {
+    if (!(v >= lo && v <= hi)) {
+      throw std::invalid_argument(std::string(field) + " must be within [" + io::format_double(lo) +
+                                  ", " + io::format_double(hi) + "] " + unit + ", is " +
+                                  io::format_double(v));
+    }
+  };
+  if (h) within("h", *h, kMinStep, kMaxStep, "s");
+  within("rate", rate, kMinRate, kMaxRate, "Hz");
+  if (delay) within("delay", *delay, 1e-3, kMaxDelay, "s");
+  if (watchdog) within("watchdog", *watchdog, 1e-3, kMaxWatchdog, "s");
   if (idle_timeout) positive("idle_timeout", *idle_timeout);
   if (!(std::isfinite(status_interval) && status_interval >= 0))
     throw std::invalid_argument("status_interval must be finite and >= 0");
+  within("max_time_factor", max_time_factor, 1.0, 10000.0, "");
+  within("event_rate", event_rate, 1.0, 1000.0, "lines/s");
 }
 
 namespace {
@@ -137,6 +151,39 @@ PlatformClock platform_clock(const Options& o) {
 
 }  // namespace
 
+Network Network::parse(const std::string& text) {
+  const std::size_t slash = text.find('/');
+  const std::string address = text.substr(0, slash);
+  in_addr a{};
+  int bits = 32;
+  bool ok = ::inet_pton(AF_INET, address.c_str(), &a) == 1;
+  if (ok && slash != std::string::npos) {
+    const std::string b = text.substr(slash + 1);
+    ok = !b.empty() && b.size() <= 2 && b.find_first_not_of("0123456789") == std::string::npos;
+    if (ok) bits = std::stoi(b);
+    ok = ok && bits >= 1 && bits <= 32;  // /0 would be every address: name them instead
+  }
+  if (!ok)
+    throw std::invalid_argument("'" + text + "' is not an IPv4 address or network (a.b.c.d[/1-32])");
+  Network n;
+  n.address = ntohl(a.s_addr);
+  n.mask = bits == 32 ? 0xffffffffU : ~((1U << (32 - bits)) - 1U);
+  return n;
+}
+
+bool Options::allowed(const Source& from) const {
+  if (is_loopback(from.address)) return true;
+  return std::any_of(allow.begin(), allow.end(),
+                     [&](const Network& n) { return n.contains(from.address); });
+}
+
+std::string Source::to_string() const {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%u.%u.%u.%u:%u", (address >> 24) & 0xffU, (address >> 16) & 0xffU,
+                (address >> 8) & 0xffU, address & 0xffU, static_cast<unsigned>(port));
+  return buf;
+}
+
 Bridge::Bridge(const Options& options, const Machine& machine, SessionFactory factory,
                replay::RowSink* log, std::ostream* events)
     : options_((options.validate(), options)),
@@ -148,10 +195,27 @@ Bridge::Bridge(const Options& options, const Machine& machine, SessionFactory fa
       armed_(options.engage == Engage::kAuto) {
   measuring_.reserve(kStepFrames);
   if (options_.watchdog) watchdog_ = *options_.watchdog;
+  if (options_.host && options_.host->port != 0) host_ = options_.host;
 }
 
-void Bridge::event(const std::string& line) {
-  if (events_) *events_ << "washout live: " << line << std::endl;
+// A line on the events stream, within a budget of event_rate lines a second (a burst of
+// four seconds' worth): a host or a sender that makes an event of every datagram cannot
+// fill the disk.  `always`: the emergency stop's lines, never dropped.
+void Bridge::event(const std::string& line, bool always) {
+  if (!events_) return;
+  const double burst = 4.0 * options_.event_rate;
+  if (!event_clock_) {
+    event_clock_ = now_;
+    event_budget_ = burst;
+  }
+  event_budget_ = std::min(burst, event_budget_ + (now_ - *event_clock_) * options_.event_rate);
+  event_clock_ = now_;
+  if (event_budget_ < 1.0 && !always) {
+    ++counts_.events_dropped;
+    return;
+  }
+  event_budget_ -= 1.0;
+  *events_ << "washout live: " << line << std::endl;
 }
 
 const Command& Bridge::pipeline_command() const {
@@ -163,9 +227,32 @@ MachineState Bridge::pipeline_state() const {
   return session_ ? session_->state() : MachineState::kParked;
 }
 
-void Bridge::receive(std::string_view datagram, double now) {
+// The one host: the source named (Options::host), or pinned by the first valid datagram;
+// every other source is counted and named in an event the first time (16 at most).
+bool Bridge::from_host(const Source& from) const {
+  if (host_) return from == *host_;
+  return !options_.host || from.address == options_.host->address;
+}
+
+void Bridge::receive(std::string_view datagram, double now, const Source& from) {
+  now_ = now;
   ++counts_.datagrams;
+  if (!options_.allowed(from) || !from_host(from)) {
+    ++counts_.foreign;
+    if (foreign_said_.size() < 16 &&
+        std::find(foreign_said_.begin(), foreign_said_.end(), from) == foreign_said_.end()) {
+      foreign_said_.push_back(from);
+      event("datagram from " + from.to_string() + " ignored: not the host (" +
+            (host_ ? host_->to_string() : options_.host->to_string()) + ")");
+    }
+    return;
+  }
   const Decoded d = decoder_.decode(datagram);
+  if (!host_ && (d.kind == Decoded::Kind::kFrame || d.kind == Decoded::Kind::kLabels)) {
+    host_ = from;  // what no host sends (garbage, a frame before labels) pins nothing
+    event("host " + from.to_string() + " pinned: datagrams from any other source are ignored");
+  }
+  if (host_) last_heard_ = now;
   switch (d.kind) {
     case Decoded::Kind::kLabels:
       ++counts_.labels;
@@ -179,26 +266,46 @@ void Bridge::receive(std::string_view datagram, double now) {
         gravity_said_ = true;
       }
       return;
+    case Decoded::Kind::kLabelsRefused:
+      if (counts_.labels_refused++ == 0) event("labels after the host's first frame refused");
+      return;
     case Decoded::Kind::kGarbage: ++counts_.garbage; return;
     case Decoded::Kind::kTruncated: ++counts_.truncated; return;
     case Decoded::Kind::kUnlabelled: ++counts_.unlabelled; return;
-    case Decoded::Kind::kFrame: accept(d, now); return;
+    case Decoded::Kind::kImplausible:
+      if (counts_.implausible++ == 0) event("a frame outside the plausibility ranges refused");
+      return;
+    case Decoded::Kind::kFrame:
+      if (!host_streaming_) {
+        host_streaming_ = true;
+        decoder_.lock_labels();
+      }
+      accept(d, now);
+      return;
   }
 }
 
 // Until the law's step is known: the first kStepFrames frames in order, their intervals'
 // median the host's frame interval and the step (or --h); frames before a pause longer
 // than the watchdog are dropped; the rest are stepped as they came, so that the log is the
-// offline replay's.
+// offline replay's.  A host that went back in time starts the measurement anew; without
+// --h, a median outside [kMinStep, kMaxStep] is refused and measured again (with it, the
+// host's interval only sizes the watchdog and the delay, both bounded).
 void Bridge::measure(const Decoded& d, double now) {
   if (!measuring_.empty()) {
     const double dt = d.frame.t - measuring_.back().first.frame.t;
-    if (!(dt > 0)) {
-      ++(dt == 0 ? counts_.duplicate : counts_.late);
+    if (dt == 0) {
+      ++counts_.duplicate;
       return;
+    }
+    if (dt < 0) {
+      ++counts_.late;
+      counts_.ignored += measuring_.size();
+      measuring_.clear();
     }
   }
   measuring_.emplace_back(d, now);
+  last_stepped_ = now;
   if (measuring_.size() < kStepFrames) return;
   std::vector<double> intervals;
   for (std::size_t i = 1; i < measuring_.size(); ++i)
@@ -206,13 +313,22 @@ void Bridge::measure(const Decoded& d, double now) {
   std::vector<double> sorted = intervals;
   std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
   host_interval_ = sorted[sorted.size() / 2];
+  if (!options_.h && !(host_interval_ >= kMinStep && host_interval_ <= kMaxStep)) {
+    ++counts_.bad_step;
+    event("host frame interval " + io::format_double(host_interval_) + " s outside [" +
+          io::format_double(kMinStep) + ", " + io::format_double(kMaxStep) +
+          "] s: parked, measuring again");
+    counts_.ignored += measuring_.size() - 1;
+    measuring_.erase(measuring_.begin(), measuring_.end() - 1);
+    return;
+  }
   // The longest wait for a frame seen so far, on the wall clock (a host that sends in
   // bursts, or drops frames, waits longer than its frame interval between them).
   double longest_wait = host_interval_;
   for (std::size_t i = 1; i < measuring_.size(); ++i)
     if (intervals[i - 1] <= host_interval_ + 0.1)
       longest_wait = std::max(longest_wait, measuring_[i].second - measuring_[i - 1].second);
-  if (!options_.watchdog) watchdog_ = longest_wait + 0.1;
+  if (!options_.watchdog) watchdog_ = std::min(longest_wait + 0.1, kMaxDefaultWatchdog);
   std::size_t from = 0;
   for (std::size_t i = 0; i < intervals.size(); ++i)
     if (intervals[i] > watchdog_) from = i + 1;
@@ -229,9 +345,10 @@ void Bridge::measure(const Decoded& d, double now) {
   h_ = options_.h.value_or(host_interval_);
   PlatformClock c = platform_.clock();
   // The longest wait, the tick a frame waits for, and a margin.
-  c.delay = options_.delay.value_or(longest_wait + c.tick + 0.01);
+  c.delay = options_.delay.value_or(std::min(longest_wait, kMaxDefaultDelay) + c.tick + 0.01);
   c.max_lead = std::max(c.max_lead, 2 * c.delay);
   platform_ = PlatformStage(platform_.machine(), c, *h_);
+  if (estop_) platform_.stop();  // the latch is the bridge's: no rebuild releases it
   session_ = factory_(*h_, log_);
   clock_ = replay::FrameClock(*h_);
   event("host frame interval " + io::format_double(host_interval_) + " s (median of " +
@@ -267,7 +384,6 @@ void Bridge::watch_real_time(double t, double now) {
 }
 
 void Bridge::accept(const Decoded& d, double now) {
-  last_arrival_ = now;
   if (interrupted_) {
     ++counts_.ignored;
     return;
@@ -277,7 +393,7 @@ void Bridge::accept(const Decoded& d, double now) {
     return;
   }
   const MachineState st = session_->state();
-  if (st == MachineState::kParking || platform_.stopped() ||
+  if (st == MachineState::kParking || estop_ || platform_.stopped() ||
       (st == MachineState::kParked && !armed_)) {
     ++counts_.ignored;
     return;
@@ -285,12 +401,15 @@ void Bridge::accept(const Decoded& d, double now) {
   if (st == MachineState::kParked) {  // a new engagement
     clock_.reset();
     rt_anchor_.reset();
+    ahead_anchor_.reset();
   }
   using V = replay::FrameClock::Verdict;
   const std::optional<double> before = clock_.last();
-  if (before && d.frame.t - *before > watchdog_) {
-    // A jump in host time (a reposition, a restart, a stall longer than the watchdog):
-    // never filled step by step; the machine parks and engages anew.
+  if (before && (d.frame.t - *before > watchdog_ ||
+                 d.frame.t - *before > double(kMaxStepsPerFrame) * *h_)) {
+    // A jump in host time (a reposition, a restart, a stall longer than the watchdog, or
+    // more steps than a frame may fill): never filled step by step; the machine parks and
+    // engages anew.
     ++counts_.jumps;
     event("host time jumped by " + io::format_double(d.frame.t - *before) + " s");
     park("host time jumped");
@@ -305,6 +424,8 @@ void Bridge::accept(const Decoded& d, double now) {
     case V::kDuplicate:
       ++counts_.duplicate;
       // The host's time stopped: two repeats or more, or FlightGear's flag, is a pause.
+      // The watchdog is fed (the host is there, paused), the frame is not stepped.
+      last_stepped_ = now;
       if (++duplicates_in_a_row_ >= 2 || d.paused) pause();
       return;
     case V::kLate: ++counts_.late; return;
@@ -313,10 +434,27 @@ void Bridge::accept(const Decoded& d, double now) {
       n = clock_.steps();
       break;
   }
+  n = std::clamp(n, 1L, kMaxStepsPerFrame);
   duplicates_in_a_row_ = 0;
+  last_stepped_ = now;
   if (d.paused) {
     ++counts_.paused;
     pause();
+    return;
+  }
+  // Host time far ahead of the wall clock since the engagement: a host that runs away
+  // (or lies) parks; the bound leaves a frame's slack and bursts.
+  if (!ahead_anchor_) ahead_anchor_.emplace(now, d.frame.t);
+  const double host_elapsed = d.frame.t - ahead_anchor_->second;
+  const double wall_elapsed = now - ahead_anchor_->first;
+  if (!held_for_step_ &&
+      host_elapsed > options_.max_time_factor * wall_elapsed + watchdog_ + 0.5) {
+    ++counts_.ahead;
+    event("host time ran " + io::format_double(host_elapsed) + " s in " +
+          io::format_double(wall_elapsed) + " s of wall clock (over " +
+          io::format_double(options_.max_time_factor) + "x)");
+    park("host time ahead of the wall clock");
+    clock_.reset();
     return;
   }
   watch_real_time(d.frame.t, now);
@@ -380,65 +518,103 @@ void Bridge::park(const char* why) {
   if (session_->park() == Status::kOk) event(std::string("parking: ") + why);
 }
 
+std::optional<std::string> Bridge::control_datagram(std::string_view datagram,
+                                                    const Source& from) {
+  if (!options_.allowed(from)) {
+    ++counts_.controls_refused;
+    event("control datagram from " + from.to_string() + " dropped: not an allowed source");
+    return std::nullopt;
+  }
+  return control(datagram, Authority::kAllowed, from.to_string());
+}
+
+void Bridge::fault(const char* why) {
+  ++counts_.late_writes;
+  if (counts_.late_writes == 1) event(std::string("fault: ") + why, true);
+  park(why);
+}
+
 void Bridge::interrupt() {
   interrupted_ = true;
   park("interrupted");
   if (platform_.stopped()) platform_.park();
 }
 
-std::string Bridge::control(std::string_view command) {
-  ++counts_.controls;
-  if (command == "status") return status();
-  if (command == "engage") {
-    if (platform_.stopped()) return "refused: stopped (send park first)";
-    if (interrupted_) return "refused: ending";
-    armed_ = true;
-    event("engage commanded");
-    return "ok engage: on the next frame";
-  }
-  if (command == "park") {
-    armed_ = false;
-    park("commanded");
-    if (platform_.stopped() && platform_.park()) event("stopped: parking");
-    return "ok park";
-  }
+std::string Bridge::control(std::string_view command, Authority who, const std::string& from) {
+  while (!command.empty() && (command.back() == '\n' || command.back() == '\r' || command.back() == ' '))
+    command.remove_suffix(1);
+  const bool owner = who == Authority::kOwner;
+  const std::string by = " (" + from + ")";
+  auto refuse = [&](const std::string& why) {
+    ++counts_.controls_refused;
+    event("control refused" + by + ": " + why);
+    return "refused: " + why;
+  };
   if (command == "estop") {
+    ++counts_.controls;
     armed_ = false;
+    estop_ = true;
     platform_.stop();
     park("emergency stop");
-    event("emergency stop: holding within the limits (send park to park)");
+    event("emergency stop" + by + ": holding within the limits (the owner's park releases it)",
+          true);
     return "ok estop";
   }
-  --counts_.controls;
-  return "refused: unknown command '" + std::string(command) + "' (engage, park, estop, status)";
+  if (command == "status") {
+    ++counts_.controls;
+    event("status" + by);
+    return status();
+  }
+  if (command != "engage" && command != "park")
+    return refuse("unknown command (engage, park, estop, status)");
+  if (!owner) return refuse(std::string(command) + " needs the owner (the --owner socket or a signal)");
+  ++counts_.controls;
+  if (command == "engage") {
+    if (estop_) return refuse("stopped (the owner's park first)");
+    if (interrupted_) return refuse("ending");
+    armed_ = true;
+    event("engage commanded" + by);
+    return "ok engage: on the next frame";
+  }
+  armed_ = false;
+  park("commanded");
+  if (estop_) {
+    estop_ = false;
+    if (platform_.park()) event("stopped: parking" + by + " (the emergency stop released)", true);
+  }
+  return "ok park";
 }
 
 std::string Bridge::status() const {
   const PlatformCommand& c = platform_.command();
   const double limited =
       counts_.commands ? 100.0 * double(counts_.limited) / double(counts_.commands) : 0.0;
-  char buf[512];
+  char buf[640];
   std::snprintf(buf, sizeof buf,
-                "washout status: state=%s pipeline=%s armed=%d host_interval_s=%.6g "
+                "washout status: state=%s pipeline=%s armed=%d estop=%d host_interval_s=%.6g "
                 "real_time=%.3g frames=%zu late=%zu lost_steps=%zu jumps=%zu garbage=%zu "
-                "packets=%zu limited_pct=%.3g starved=%zu lead_s=%.4g t=%.6g",
+                "foreign=%zu implausible=%zu packets=%zu limited_pct=%.3g starved=%zu lead_s=%.4g "
+                "t=%.6g",
                 std::string(to_string(c.state)).c_str(),
-                std::string(to_string(pipeline_state())).c_str(), armed_ ? 1 : 0, host_interval_,
-                real_time_factor_, counts_.frames, counts_.late, counts_.filled, counts_.jumps,
-                counts_.garbage + counts_.truncated, counts_.commands, limited, platform_.starved(),
+                std::string(to_string(pipeline_state())).c_str(), armed_ ? 1 : 0, estop_ ? 1 : 0,
+                host_interval_, real_time_factor_, counts_.frames, counts_.late, counts_.filled,
+                counts_.jumps, counts_.garbage + counts_.truncated, counts_.foreign,
+                counts_.implausible, counts_.commands, limited, platform_.starved(),
                 platform_.lead(), c.t);
   return buf;
 }
 
 const PlatformCommand& Bridge::tick(double now) {
+  now_ = now;
   if (!start_) start_ = now;
-  const double silent = now - last_arrival_.value_or(*start_);
-  if (options_.idle_timeout && silent > *options_.idle_timeout && !interrupted_) {
+  const double heard = now - last_heard_.value_or(*start_);
+  if (options_.idle_timeout && heard > *options_.idle_timeout && !interrupted_) {
     event("no frame for " + io::format_double(*options_.idle_timeout) + " s: ending");
     interrupt();
   }
   if (session_) {
     const MachineState st = session_->state();
+    const double silent = now - last_stepped_.value_or(*start_);
     if ((st == MachineState::kRunning || st == MachineState::kEngaging ||
          st == MachineState::kFrozen) &&
         silent > watchdog_) {
@@ -452,7 +628,9 @@ const PlatformCommand& Bridge::tick(double now) {
       // Half a step back, so that a platform ticking at 1/h gets one step a tick.
       if (!idling_) idle_clock_ = now - 0.5 * *h_;
       idling_ = true;
-      while (idle_clock_ + *h_ <= now && session_->idle() == Status::kOk) {
+      // At most a second's worth of steps a tick (a clock that jumped is not caught up).
+      long budget = std::max(1L, static_cast<long>(1.0 / *h_));
+      while (idle_clock_ + *h_ <= now && budget-- > 0 && session_->idle() == Status::kOk) {
         idle_clock_ += *h_;
         ++counts_.idle_steps;
         push(last_frame_time_, NAN);  // the host's time stands: the last frame's
@@ -461,6 +639,7 @@ const PlatformCommand& Bridge::tick(double now) {
           break;
         }
       }
+      if (idle_clock_ + *h_ <= now) idle_clock_ = now - 0.5 * *h_;
     } else {
       idling_ = false;
     }

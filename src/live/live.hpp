@@ -31,7 +31,22 @@
 /// - Silence for the watchdog time (default: that longest wait + 0.1 s) parks the
 ///   machine on the next tick; so do SIGINT/SIGTERM (then the run ends), a `park`
 ///   control, and, with on_pause = kPark, a host's pause.  An `estop` control (or
-///   SIGQUIT) stops the machine where it is, braking within its limits, until `park`.
+///   SIGQUIT) stops the machine where it is, braking within its limits, until the
+///   owner's `park`.
+///
+/// Who may move the seat (docs/hosts.md, "Threat model"):
+/// - One host: the first source to send a valid datagram (or Options::host) is pinned;
+///   every datagram from another source is counted (`foreign`) and never decoded.  The
+///   host's labels are taken only before its first frame.  A frame outside the host
+///   conventions' plausibility ranges (hosts::implausible) is refused and counted.
+/// - Controls carry an Authority: an `estop` and a `status` are taken from anyone the
+///   socket loop allows; `engage`, and `park` (which releases an estop), only from the
+///   owner (the owner's local socket, a signal).  The estop latch is the bridge's own and
+///   holds across the step's measurement and every rebuild of the platform stage.
+/// - Host time is bounded: the law's step within [kMinStep, kMaxStep], the watchdog and
+///   the delay within their maxima, at most kMaxStepsPerFrame steps a frame (a longer
+///   gap is a jump), and a host whose time runs ahead of the wall clock by more than
+///   max_time_factor parks.  Only frames that are stepped feed the watchdog.
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -72,7 +87,15 @@ inline constexpr std::size_t kPlatformPacketSize = 4 + 2 + 2 + 4 + 4 + 8 * 13;
 
 /// One decoded datagram.
 struct Decoded {
-  enum class Kind { kFrame, kLabels, kGarbage, kTruncated, kUnlabelled } kind = Kind::kGarbage;
+  enum class Kind {
+    kFrame,
+    kLabels,
+    kGarbage,
+    kTruncated,
+    kUnlabelled,
+    kImplausible,    ///< numbers, but outside the host conventions' ranges
+    kLabelsRefused,  ///< labels after the stream began (Decoder::lock_labels)
+  } kind = Kind::kGarbage;
   replay::Frame frame;
   double resolution = 0.0;  ///< rounding of the printed time (io::printed_resolution)
   bool paused = false;      ///< FlightGear's freeze flag
@@ -87,12 +110,16 @@ class Decoder {
   [[nodiscard]] bool standard_gravity_assumed() const { return columns_ && !columns_->g; }
   /// Why the last labels were refused (a required column missing), or empty.
   [[nodiscard]] const std::string& labels_error() const { return labels_error_; }
+  /// From now on labels are refused (Kind::kLabelsRefused): the host's stream began, and
+  /// the columns it named are the ones its frames are read by.
+  void lock_labels() { labels_locked_ = true; }
 
  private:
   HostFormat format_;
   std::optional<replay::JsbsimColumns> columns_;
   std::vector<std::string_view> cells_;
   std::string labels_error_;
+  bool labels_locked_ = false;
 };
 
 /// The platform's packet `seq` for the tick's command c.
@@ -123,7 +150,54 @@ struct Counts {
   std::size_t commands = 0;        ///< platform packets
   std::size_t limited = 0;         ///< packets the tick's limit stage changed
   std::size_t controls = 0;        ///< control commands taken (engage, park, estop, status)
+  std::size_t foreign = 0;         ///< datagrams from a source other than the pinned host
+  std::size_t implausible = 0;     ///< frames outside the plausibility ranges (hosts.hpp)
+  std::size_t labels_refused = 0;  ///< labels after the host's stream began
+  std::size_t bad_step = 0;        ///< measurements of the step outside [kMinStep, kMaxStep]
+  std::size_t ahead = 0;           ///< parks because host time ran ahead of the wall clock
+  std::size_t controls_refused = 0;  ///< controls refused (unknown, or not the owner's)
+  std::size_t events_dropped = 0;  ///< event lines over the budget, not written
+  std::size_t late_writes = 0;     ///< packets the platform's wire took past their deadline
 };
+
+/// Who sent a datagram: an IPv4 address and port, both in host byte order.
+struct Source {
+  std::uint32_t address = 0;
+  std::uint16_t port = 0;
+  [[nodiscard]] bool operator==(const Source& o) const {
+    return address == o.address && port == o.port;
+  }
+  [[nodiscard]] bool operator!=(const Source& o) const { return !(*this == o); }
+  /// "a.b.c.d:port".
+  [[nodiscard]] std::string to_string() const;
+};
+
+/// An IPv4 network, "a.b.c.d" or "a.b.c.d/bits".
+struct Network {
+  std::uint32_t address = 0, mask = 0xffffffffU;  ///< host byte order
+  [[nodiscard]] bool contains(std::uint32_t a) const { return (a & mask) == (address & mask); }
+  /// Throws std::invalid_argument naming `text` if it is not an address or a network.
+  [[nodiscard]] static Network parse(const std::string& text);
+};
+/// True for 127.0.0.0/8, the loopback network.
+[[nodiscard]] inline bool is_loopback(std::uint32_t address) { return (address >> 24) == 127U; }
+
+/// Who a control comes from.
+enum class Authority {
+  kAllowed,  ///< a source the control socket allows: estop and status only
+  kOwner,    ///< the owner (the owner's local socket, a signal): every control
+};
+
+/// The bounds host time is held to (docs/hosts.md, "Threat model"), s.
+inline constexpr double kMinStep = 1e-4;   ///< the law's step, at least (10 kHz)
+inline constexpr double kMaxStep = 0.1;    ///< the law's step, at most (10 Hz)
+inline constexpr double kMaxWatchdog = 2.0;          ///< --watchdog, at most
+inline constexpr double kMaxDefaultWatchdog = 0.5;   ///< the measured watchdog, at most
+inline constexpr double kMaxDelay = 1.0;             ///< --delay, at most
+inline constexpr double kMaxDefaultDelay = 0.25;     ///< the measured delay, at most (+ a tick)
+inline constexpr long kMaxStepsPerFrame = 1000;      ///< a longer gap is a jump
+/// The platform's tick rate, Hz.
+inline constexpr double kMinRate = 1.0, kMaxRate = 10000.0;
 
 /// What a host's pause does.
 enum class OnPause {
@@ -146,14 +220,46 @@ struct Options {
   std::optional<double> watchdog;  ///< silence that parks the machine, s (file comment)
   std::optional<double> idle_timeout;  ///< silence that ends the run (parked), s
   OnPause on_pause = OnPause::kHold;
-  Engage engage = Engage::kAuto;
+  Engage engage = Engage::kCommand;
   double status_interval = 0.0;  ///< a status line on the events stream every S s (0: none)
+  /// The one host whose frames are taken; default: the first source that sends a valid
+  /// datagram.  A port of 0 takes the address's first port.
+  std::optional<Source> host;
+  /// Host time over wall time since the engagement, at most (plus the watchdog and
+  /// 0.5 s of slack): beyond it the machine parks.  Replays faster than real time raise it.
+  double max_time_factor = 3.0;
+  /// Event lines a second, at most, after a burst of 4 s's worth (the rest counted).
+  double event_rate = 20.0;
+  /// Sources beyond the loopback network that may send frames and controls (nothing but
+  /// loopback by default).  The socket loop refuses a non-loopback bind without them.
+  std::vector<Network> allow;
+  /// True if `from` is on loopback or in `allow`.
+  [[nodiscard]] bool allowed(const Source& from) const;
   /// Validates (std::invalid_argument naming the field).
   void validate() const;
 };
 
 /// Frames whose intervals give the law's step (their median) when none is given.
 inline constexpr std::size_t kStepFrames = 9;
+
+/// A log that stops after `max_rows` rows (the rest counted, not written): no host can
+/// fill the disk through the bridge's log.
+class LimitedSink : public replay::RowSink {
+ public:
+  LimitedSink(replay::RowSink& inner, std::size_t max_rows) : inner_(inner), max_rows_(max_rows) {}
+  void columns(const std::vector<std::string>& names) override { inner_.columns(names); }
+  void row(const double* values) override {
+    if (rows_ < max_rows_) inner_.row(values);
+    ++rows_;
+  }
+  /// Rows offered; min(rows(), max_rows) were written.
+  [[nodiscard]] std::size_t rows() const { return rows_; }
+  [[nodiscard]] std::size_t max_rows() const { return max_rows_; }
+
+ private:
+  replay::RowSink& inner_;
+  std::size_t max_rows_, rows_ = 0;
+};
 
 /// Makes the run's session for step h, rows to `sink` (null: no log).
 using SessionFactory = std::function<replay::Session(double h, replay::RowSink* sink)>;
@@ -167,16 +273,30 @@ class Bridge {
   Bridge(const Options& options, const Machine& machine, SessionFactory factory,
          replay::RowSink* log = nullptr, std::ostream* events = nullptr);
 
-  /// A datagram that arrived at wall time `now`, s.
-  void receive(std::string_view datagram, double now);
+  /// A datagram from `from` that arrived at wall time `now`, s.
+  void receive(std::string_view datagram, double now, const Source& from);
   /// The platform's tick at `now`: runs the watchdog, the park, the machine's own stage,
   /// and returns the command of the packet to send (the `seq()`-th).
   const PlatformCommand& tick(double now);
   /// The sequence number of the last tick's packet (0 for the first).
   [[nodiscard]] std::uint32_t seq() const { return seq_; }
-  /// A control command: `engage`, `park`, `estop` or `status`.  Returns the reply (one
-  /// line: "ok …", "refused …" or the status line).
-  std::string control(std::string_view command);
+  /// A control command from `who` (`from` names it in the events): `engage`, `park`,
+  /// `estop` or `status`, trailing blanks and line ends trimmed.  Returns the reply (one line: "ok …", "refused …" or the status
+  /// line); an unknown command is not echoed.
+  std::string control(std::string_view command, Authority who, const std::string& from);
+  /// A datagram on the control socket from `from`: the reply, or std::nullopt (none is
+  /// sent: the source is not allowed); the authority is kAllowed.
+  std::optional<std::string> control_datagram(std::string_view datagram, const Source& from);
+  /// The machine cannot be commanded as it should (a platform write missed its deadline):
+  /// counted, and the machine parks.
+  void fault(const char* why);
+  /// The host pinned, once known.
+  [[nodiscard]] const std::optional<Source>& host() const { return host_; }
+  /// True while the emergency stop holds (set by `estop`, cleared only by the owner's
+  /// `park`).
+  [[nodiscard]] bool estopped() const { return estop_; }
+  /// The watchdog in force, s.
+  [[nodiscard]] double watchdog() const { return watchdog_; }
   /// SIGINT: park now, then `done`.
   void interrupt();
   /// Parked after `interrupt` or the idle timeout.
@@ -197,7 +317,6 @@ class Bridge {
   /// Frame received to the first packet that carries it, s (PlatformStage); the first
   /// frames, held while the step was measured, left out.
   [[nodiscard]] const std::vector<double>& latencies() const { return latencies_; }
-  [[nodiscard]] const Decoder& decoder() const { return decoder_; }
   /// The status line (key=value pairs).
   [[nodiscard]] std::string status() const;
 
@@ -206,7 +325,8 @@ class Bridge {
   void measure(const Decoded& d, double now);
   void step(const replay::Frame& f, double now);
   void push(double t, double arrival);
-  void event(const std::string& line);
+  void event(const std::string& line, bool always = false);
+  [[nodiscard]] bool from_host(const Source& from) const;
   void pause();  // on a host's pause: freeze or park
   void park(const char* why);
   void watch_real_time(double t, double now);
@@ -224,7 +344,16 @@ class Bridge {
   replay::FrameClock clock_{0.0};
   double last_frame_time_ = 0.0;  // host time of the last pipeline step
   std::optional<double> start_;   // wall time of the first tick
-  std::optional<double> last_arrival_;
+  std::optional<double> last_stepped_;  // wall time of the last frame taken (the watchdog)
+  std::optional<double> last_heard_;    // wall time of the host's last datagram (idle)
+  std::optional<Source> host_;
+  bool host_streaming_ = false;          // the host's first frame came
+  std::vector<Source> foreign_said_;     // foreign sources already named in an event
+  std::optional<std::pair<double, double>> ahead_anchor_;  // (wall, host) at the engagement
+  bool estop_ = false;                   // the emergency stop's latch
+  double now_ = 0.0;                     // the wall clock, as last told
+  double event_budget_ = 0.0;            // event lines that may be written now
+  std::optional<double> event_clock_;    // wall time the budget was last refilled
   std::optional<double> last_status_;
   double idle_clock_ = 0.0;  // wall time the idle steps have reached
   bool slow_ = false;        // frames several steps apart
@@ -248,17 +377,35 @@ class PlatformSink;
 struct Endpoints {
   std::string listen;
   std::string control;  ///< empty: no control socket
+  std::string owner;    ///< the owner's local socket (a path); empty: none (signals only)
 };
+/// Datagrams taken from a socket between two looks at the clock: a flood cannot hold
+/// the tick back by more than these take to decode.
+inline constexpr int kMaxDatagramsPerPoll = 64;
+/// The longest wait in poll, s: signals and the idle timeout act within it.
+inline constexpr double kMaxPollWait = 0.1;
 /// The socket loop: binds `listen` (HOST:PORT) and, if given, `control` (HOST:PORT: one
-/// command a datagram, the reply sent back), sends to `send` (HOST:PORT, or none), ticks at
-/// options.rate until the bridge is done (SIGINT and SIGTERM park first; SIGUSR1 parks,
-/// SIGUSR2 engages, SIGQUIT stops); a tick that falls behind is sent late, never twice.
+/// command a datagram, the reply sent back to an allowed source) and `owner` (a Unix
+/// datagram socket created mode 0600, removed at the end: the owner's controls; `washout
+/// control PATH COMMAND`), sends to `send` (HOST:PORT, or none), ticks at options.rate
+/// until the bridge is done (SIGINT and SIGTERM park first; SIGUSR1 parks, SIGUSR2
+/// engages, SIGQUIT stops: the owner's, as only the same user or root can signal); a tick
+/// that falls behind is sent late, never twice.  A non-loopback `listen` or `control` is
+/// refused unless options.allow names the sources beyond loopback.  A sink's send that
+/// misses its deadline is a fault (Bridge::fault: the machine parks).
 /// The bridge keeps the counts.  Throws std::runtime_error on a socket error at start.
 /// Each tick's command is encoded by `encoder` (platform_output.hpp) and sent to `sink`
 /// (null: none), the encoder's start bytes before the first packet and its stop bytes
 /// after the last.
 void run(Bridge& bridge, const Options& options, const Endpoints& endpoints,
          const PlatformEncoder& encoder, PlatformSink* sink);
+
+/// Sends `command` to the owner's socket at `path` (a bridge's Endpoints::owner) from a
+/// socket of its own (Linux's autobind), and returns the reply line, without its newline.
+/// Throws std::runtime_error naming `path` if it cannot be sent or no reply comes within
+/// `timeout` s.
+[[nodiscard]] std::string owner_control(const std::string& path, const std::string& command,
+                                        double timeout = 2.0);
 
 /// p50, p99 and max of latencies, s (0 when empty).
 struct Percentiles {

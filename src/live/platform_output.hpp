@@ -131,8 +131,9 @@ class PlatformEncoder {
 class PlatformSink {
  public:
   virtual ~PlatformSink() = default;
-  /// Sends one packet (or a start or stop string).
-  virtual void send(std::string_view bytes) = 0;
+  /// Sends one packet (or a start or stop string).  False if the wire did not take it
+  /// all within its deadline (the caller parks the machine).
+  virtual bool send(std::string_view bytes) = 0;
 };
 
 /// A UDP datagram per packet to HOST:PORT.  A failed send (no one listening, a full
@@ -144,7 +145,8 @@ class UdpSink : public PlatformSink {
   ~UdpSink() override;
   UdpSink(const UdpSink&) = delete;
   UdpSink& operator=(const UdpSink&) = delete;
-  void send(std::string_view bytes) override;
+  /// Always true: a datagram is sent whole or not at all, and never waits.
+  bool send(std::string_view bytes) override;
   [[nodiscard]] std::size_t failed() const { return failed_; }
 
  private:
@@ -158,26 +160,30 @@ class UdpSink : public PlatformSink {
 [[nodiscard]] bool serial_baud_supported(int baud);
 
 /// A serial port: opened O_NOCTTY, raw (no echo, no signals, no line editing, no output
-/// processing: every byte as given), 8N1, no flow control, `baud` both ways.  Writes
-/// block until every byte is queued.
+/// processing: every byte as given), 8N1, no flow control, `baud` both ways.  A write
+/// waits at most `deadline` s for the port to take every byte: what it has not taken
+/// then is dropped (a stuck line, a full buffer), and send returns false.
 class SerialSink : public PlatformSink {
  public:
   /// Throws std::invalid_argument naming `baud` if unsupported, std::runtime_error with
   /// the device and strerror if it does not open or configure.
-  SerialSink(const std::string& device, int baud);
+  SerialSink(const std::string& device, int baud, double deadline = 0.1);
   ~SerialSink() override;
   SerialSink(const SerialSink&) = delete;
   SerialSink& operator=(const SerialSink&) = delete;
   /// Throws std::runtime_error with the device and strerror if a write fails.
-  void send(std::string_view bytes) override;
+  bool send(std::string_view bytes) override;
 
  private:
   std::string device_;
   int fd_ = -1;
+  double deadline_;
 };
 
-/// The sink of `output`: its serial port if set, else UDP to `udp_endpoint` (HOST:PORT).
+/// The sink of `output`: its serial port if set (each write's deadline `deadline` s: the
+/// platform's tick), else UDP to `udp_endpoint` (HOST:PORT).
 [[nodiscard]] std::unique_ptr<PlatformSink> make_sink(const PlatformOutput& output,
-                                                      const std::string& udp_endpoint);
+                                                      const std::string& udp_endpoint,
+                                                      double deadline = 0.1);
 
 }  // namespace washout::live

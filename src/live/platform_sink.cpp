@@ -3,11 +3,13 @@
 #include <arpa/inet.h>
 #include <fcntl.h>
 #include <netdb.h>
+#include <poll.h>
 #include <sys/socket.h>
 #include <termios.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <chrono>
 #include <cstring>
 #include <stdexcept>
 
@@ -86,12 +88,13 @@ UdpSink::~UdpSink() {
   if (fd_ >= 0) ::close(fd_);
 }
 
-void UdpSink::send(std::string_view bytes) {
+bool UdpSink::send(std::string_view bytes) {
   sockaddr_in to{};
   std::memcpy(&to, address_.data(), sizeof to);
   const ssize_t n = ::sendto(fd_, bytes.data(), bytes.size(), 0,
                              reinterpret_cast<const sockaddr*>(&to), sizeof to);
   if (n != static_cast<ssize_t>(bytes.size())) ++failed_;
+  return true;
 }
 
 bool serial_baud_supported(int baud) {
@@ -99,14 +102,18 @@ bool serial_baud_supported(int baud) {
   return standard_speed(baud, s) || (baud > 0 && detail::any_baud_available());
 }
 
-SerialSink::SerialSink(const std::string& device, int baud) : device_(device) {
+SerialSink::SerialSink(const std::string& device, int baud, double deadline)
+    : device_(device), deadline_(deadline) {
+  if (!(deadline > 0 && deadline <= 10.0))
+    throw std::invalid_argument("serial " + device + ": the write deadline must be in (0, 10] s");
   speed_t speed{};
   const bool standard = standard_speed(baud, speed);
   if (!standard && !(baud > 0 && detail::any_baud_available())) {
     throw std::invalid_argument("serial " + device + ": baud " + std::to_string(baud) +
                                 " is not a rate this system's serial ports take");
   }
-  // O_NONBLOCK so that a port without carrier does not hang the open; cleared below.
+  // O_NONBLOCK so that a port without carrier does not hang the open, and so that a
+  // write never blocks the tick (send waits in poll, up to its deadline).
   fd_ = ::open(device.c_str(), O_RDWR | O_NOCTTY | O_NONBLOCK | O_CLOEXEC);
   if (fd_ < 0) throw os_error("serial " + device + ": open");
   auto fail = [this](const char* what) {
@@ -133,29 +140,38 @@ SerialSink::SerialSink(const std::string& device, int baud) : device_(device) {
       fail(("baud " + std::to_string(baud)).c_str());
     }
   }
-  const int flags = ::fcntl(fd_, F_GETFL);
-  if (flags < 0 || ::fcntl(fd_, F_SETFL, flags & ~O_NONBLOCK) != 0) fail("fcntl");
 }
 
 SerialSink::~SerialSink() {
   if (fd_ >= 0) ::close(fd_);
 }
 
-void SerialSink::send(std::string_view bytes) {
+bool SerialSink::send(std::string_view bytes) {
+  using Clock = std::chrono::steady_clock;
+  const Clock::time_point until =
+      Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                         std::chrono::duration<double>(deadline_));
   std::size_t done = 0;
   while (done < bytes.size()) {
     const ssize_t n = ::write(fd_, bytes.data() + done, bytes.size() - done);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      throw os_error("serial " + device_ + ": write");
+    if (n >= 0) {
+      done += static_cast<std::size_t>(n);
+      continue;
     }
-    done += static_cast<std::size_t>(n);
+    if (errno == EINTR) continue;
+    if (errno != EAGAIN && errno != EWOULDBLOCK) throw os_error("serial " + device_ + ": write");
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(until - Clock::now());
+    if (left.count() <= 0) return false;
+    pollfd p{fd_, POLLOUT, 0};
+    (void)::poll(&p, 1, static_cast<int>(left.count()));
   }
+  return true;
 }
 
 std::unique_ptr<PlatformSink> make_sink(const PlatformOutput& output,
-                                        const std::string& udp_endpoint) {
-  if (!output.serial.empty()) return std::make_unique<SerialSink>(output.serial, output.baud);
+                                        const std::string& udp_endpoint, double deadline) {
+  if (!output.serial.empty())
+    return std::make_unique<SerialSink>(output.serial, output.baud, deadline);
   return std::make_unique<UdpSink>(udp_endpoint);
 }
 

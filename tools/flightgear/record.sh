@@ -53,7 +53,7 @@ if [ -n "$live" ]; then
     fi
     log=("--log" "$out")
     ((i == 0)) || log=()
-    "$cli" live --listen "127.0.0.1:$p" --format flightgear --machine "$m" \
+    "$cli" live --listen "127.0.0.1:$p" --format flightgear --machine "$m" --engage auto \
       --preset landing-case1-stable "${live_args[@]}" "${send[@]}" "${log[@]}" \
       --idle-timeout 60 > "$work/live-$m.out" 2> "$work/live-$m.err" &
     bridges+=($!)

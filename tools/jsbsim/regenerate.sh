@@ -29,7 +29,7 @@ for script in "$here"/scripts/*.xml; do
     directives+=(--logdirectivefile=socket.xml)
     if [ -n "${WASHOUT_LIVE_LOG:-}" ]; then
       # End to end: the stream into the live bridge instead of the recorder.
-      "$cli" live --listen "127.0.0.1:$port" --format jsbsim --machine report-gantry \
+      "$cli" live --listen "127.0.0.1:$port" --format jsbsim --machine report-gantry --engage auto \
         --preset landing-case1-stable --log "$WASHOUT_LIVE_LOG" --idle-timeout 3 --watchdog 1 & recorder=$!
     else
       "$here/../udp/record.py" "127.0.0.1:$port" "$out/$name.udp.txt" --idle 3 & recorder=$!

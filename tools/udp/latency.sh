@@ -8,7 +8,7 @@
 set -euo pipefail
 cli="$1"; n="${2:-3600}"; rate="${3:-120}"
 here="$(cd "$(dirname "$0")" && pwd)"; root="$here/../.."
-"$cli" live --listen 127.0.0.1:5611 --format jsbsim --machine report-gantry \
+"$cli" live --listen 127.0.0.1:5611 --format jsbsim --machine report-gantry --engage auto \
   --preset landing-case2-stable --send 127.0.0.1:5711 --rate "$rate" --idle-timeout 2 &
 bridge=$!
 sleep 0.5
