@@ -109,6 +109,18 @@ set_tests_properties(Live.LoopbackStreamIsTheOfflineReplay PROPERTIES TIMEOUT 12
 if(CMAKE_BUILD_TYPE STREQUAL "Debug")
   set_tests_properties(Live.LoopbackStreamIsTheOfflineReplay PROPERTIES RUN_SERIAL TRUE)
 endif()
+# Who may move the seat (docs/hosts.md, "Threat model"): the bridge attacked on loopback,
+# the platform's stream captured at its socket (tests/live_attacks.py, any python3), one
+# test a scenario.  Timed against the wall clock: not under the sanitizers (the bridge's
+# logic is there in live_test).
+if(NOT CMAKE_BUILD_TYPE STREQUAL "Debug")
+  foreach(scenario estop estop-early second-sender stale flood tiny-step status-flood bind)
+    add_test(NAME Live.Attack.${scenario}
+             COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/live_attacks.py $<TARGET_FILE:washout-cli>
+                     ${PROJECT_SOURCE_DIR}/data ${scenario})
+    set_tests_properties(Live.Attack.${scenario} PROPERTIES TIMEOUT 60 COST 800)
+  endforeach()
+endif()
 # The platform's side of the socket: each packet captured with its arrival time
 # (tools/udp/record.py --arrival) while tools/udp/adversary.py plays a misbehaving host, and
 # platform_check holds the stream to the machine's limits at the platform's tick.

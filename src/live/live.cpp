@@ -27,6 +27,15 @@ std::string_view without_newline(std::string_view s) {
   return s;
 }
 
+// A control word without its trailing blanks and line ends.
+std::string_view trimmed(std::string_view s) {
+  while (!s.empty() && (s.back() == '\n' || s.back() == '\r' || s.back() == ' ')) s.remove_suffix(1);
+  return s;
+}
+
+// Status replies a second on the control socket, at most.
+constexpr double kStatusReplies = 50.0;
+
 constexpr std::string_view kLabelsTag = "<LABELS>";
 constexpr std::size_t kFlightgearFields = 12;
 
@@ -525,7 +534,19 @@ std::optional<std::string> Bridge::control_datagram(std::string_view datagram,
     event("control datagram from " + from.to_string() + " dropped: not an allowed source");
     return std::nullopt;
   }
-  return control(datagram, Authority::kAllowed, from.to_string());
+  // Status answers within a budget (kStatusReplies a second): a flood of them costs a
+  // comparison each, so that the socket drains and no estop behind them is lost.
+  const std::string_view word = trimmed(datagram);
+  if (word == "status") {
+    status_budget_ = std::min(kStatusReplies, status_budget_ + (now_ - status_clock_) * kStatusReplies);
+    status_clock_ = now_;
+    if (status_budget_ < 1.0) {
+      ++counts_.controls_refused;
+      return std::nullopt;
+    }
+    status_budget_ -= 1.0;
+  }
+  return control(word, Authority::kAllowed, from.to_string());
 }
 
 void Bridge::fault(const char* why) {
@@ -541,8 +562,7 @@ void Bridge::interrupt() {
 }
 
 std::string Bridge::control(std::string_view command, Authority who, const std::string& from) {
-  while (!command.empty() && (command.back() == '\n' || command.back() == '\r' || command.back() == ' '))
-    command.remove_suffix(1);
+  command = trimmed(command);
   const bool owner = who == Authority::kOwner;
   const std::string by = " (" + from + ")";
   auto refuse = [&](const std::string& why) {

@@ -285,7 +285,8 @@ class Bridge {
   /// line); an unknown command is not echoed.
   std::string control(std::string_view command, Authority who, const std::string& from);
   /// A datagram on the control socket from `from`: the reply, or std::nullopt (none is
-  /// sent: the source is not allowed); the authority is kAllowed.
+  /// sent: the source is not allowed, or status replies are over their budget of 50 a
+  /// second); the authority is kAllowed.
   std::optional<std::string> control_datagram(std::string_view datagram, const Source& from);
   /// The machine cannot be commanded as it should (a platform write missed its deadline):
   /// counted, and the machine parks.
@@ -354,6 +355,7 @@ class Bridge {
   double now_ = 0.0;                     // the wall clock, as last told
   double event_budget_ = 0.0;            // event lines that may be written now
   std::optional<double> event_clock_;    // wall time the budget was last refilled
+  double status_budget_ = 50.0, status_clock_ = 0.0;  // status replies (control_datagram)
   std::optional<double> last_status_;
   double idle_clock_ = 0.0;  // wall time the idle steps have reached
   bool slow_ = false;        // frames several steps apart
