@@ -96,6 +96,8 @@ gtest_discover_tests(replay_test DISCOVERY_TIMEOUT 60)
 
 # The live bridge's logic, on a recorded JSBSim stream.
 washout_add_data_test(live_test washout_live)
+# Who may move the seat: the bridge's logic attacked, datagram by datagram.
+washout_add_data_test(live_security_test washout_live)
 # The platform's formats against their vendors' documents; the serial sink through a pty.
 washout_add_data_test(platform_output_test washout_live)
 # The same over UDP sockets on loopback: the CLI, tools/udp/replay.py (any python3).

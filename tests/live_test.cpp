@@ -13,40 +13,18 @@
 #include <string>
 #include <vector>
 
+#include "live_fixtures.hpp"
 #include "machine_checks.hpp"
 
 namespace washout {
 namespace {
 
-const std::string kStream = std::string(WASHOUT_DATA_DIR) + "/jsbsim/steep-turn.udp.txt";
-
-std::vector<std::string> datagrams() {
-  std::ifstream in(kStream, std::ios::binary);
-  std::vector<std::string> lines;
-  for (std::string l; std::getline(in, l);) lines.push_back(l + "\n");
-  return lines;
-}
-
-// The host's source (the bridge pins the first that streams) and options that engage on
-// the first frame, as the tests of the law's side want (the CLI's default is the owner's
-// engage: Live.OnlyTheOwnerEngagesAndReleases).
-const live::Source kHost{0x7f000001U, 5600};
-live::Options auto_options() {
-  live::Options o;
-  o.engage = live::Engage::kAuto;
-  return o;
-}
-
-Parameters preset(double h) {
-  return find_preset("landing-case1-stable")->parameters(h);
-}
-
-live::SessionFactory factory(const Machine& m) {
-  return
-      [m](double h, replay::RowSink* sink) {
-        return replay::Session(replay::MotionSystem::quasi_optimum(preset(h), m), sink, "live");
-      };
-}
+using test::auto_options;
+using test::datagrams;
+using test::factory;
+using test::kHost;
+using test::kStream;
+using test::preset;
 
 // What `washout replay STREAM --format jsbsim` writes.
 std::string offline_rows(const Machine& m) {
