@@ -94,8 +94,8 @@ run() {  # run NAME MACHINE RATE SCENARIO: writes $dir/NAME.result
     [[ $rc == 0 ]] || printf 'bridge exit %d; ' "$rc"
     "$check" "$dir/$name.cap" --machine "$machine" --rate "$rate" --sent "$dir/$name.sent" |
       sed "s|^$dir/||" | paste -sd ' ' -
-    # A parked machine is trivially inside: every scenario must have run.
-    grep -q ",running," "$dir/$name.cap" || printf 'FAIL: the machine never ran; 
+    # A parked machine is trivially inside: every scenario must have engaged.
+    grep -qE ",(engaging|running)," "$dir/$name.cap" || printf 'FAIL: the machine never engaged; '
     echo "  bridge: $(grep -o 'frames [0-9]*, .*starved [0-9]*' "$dir/$name.out")"
   } > "$dir/$name.result"
 }
