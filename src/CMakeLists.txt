@@ -22,20 +22,21 @@ add_custom_target(trajectories
   COMMENT "Flying the three tasks and plotting them"
   VERBATIM)
 
-# CSV in and out (file:line:column errors, atomic output).
-add_library(washout_io STATIC io/csv.cpp)
+# CSV in and out (file:line:column errors, atomic output); JSON files under limits.
+find_package(nlohmann_json 3 REQUIRED)
+add_library(washout_io STATIC io/csv.cpp io/json_file.cpp)
 # Position-independent, so that the Python module (a shared object) can link them.
 set_target_properties(washout_io PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(washout_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/io)
+target_link_libraries(washout_io PUBLIC nlohmann_json::nlohmann_json)
 target_compile_features(washout_io PUBLIC cxx_std_17)
 washout_add_warnings(washout_io)
 
 # Machine descriptions in files (JSON through nlohmann/json, header-only from Debian).
-find_package(nlohmann_json 3 REQUIRED)
 add_library(washout_machine_file STATIC machine/machine_file.cpp)
 set_target_properties(washout_machine_file PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(washout_machine_file PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/machine)
-target_link_libraries(washout_machine_file PUBLIC washout::washout PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(washout_machine_file PUBLIC washout::washout PRIVATE washout_io nlohmann_json::nlohmann_json)
 washout_add_warnings(washout_machine_file)
 
 # The application layer (src/app): what every front end assembles, the same way: the
@@ -45,7 +46,7 @@ add_library(washout_app STATIC app/parameter_table.cpp app/preset_file.cpp)
 set_target_properties(washout_app PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(washout_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/app)
 target_link_libraries(washout_app PUBLIC washout::washout Threads::Threads
-                      PRIVATE nlohmann_json::nlohmann_json)
+                      PRIVATE washout_io nlohmann_json::nlohmann_json)
 washout_add_warnings(washout_app)
 
 # Replays of trajectories through the stepper, their summaries and the eps fit.

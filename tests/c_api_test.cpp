@@ -76,8 +76,11 @@ TEST(CInterface, CreateRefusesWhatItCannotRun) {
   c = config("landing-case2-stable", "/no/such/machine.json");
   EXPECT_EQ(washout_create(&c, &f), WASHOUT_UNKNOWN_MACHINE);
   EXPECT_STRNE(washout_last_error(), "");
-  c = config("landing-case2-stable", "report-gantry", -1.0);
-  EXPECT_EQ(washout_create(&c, &f), WASHOUT_INVALID_ARGUMENT);
+  for (double dt : {-1.0, 0.0, 5e-5, 0.2, 1e6}) {  // the law's step: 1e-4 to 0.1 s
+    c = config("landing-case2-stable", "report-gantry", dt);
+    EXPECT_EQ(washout_create(&c, &f), WASHOUT_INVALID_ARGUMENT) << dt;
+    EXPECT_NE(std::string(washout_last_error()).find("dt must be within"), std::string::npos);
+  }
   c = config();
   c.heading = 7;
   EXPECT_EQ(washout_create(&c, &f), WASHOUT_INVALID_ARGUMENT);
@@ -110,6 +113,12 @@ TEST(CInterface, StepsRefuseBadFramesAndChangeNothing) {
   bad = frame(0.05);
   bad.struct_size = 4;
   EXPECT_EQ(washout_step(a.f, &bad, &o), WASHOUT_INVALID_ARGUMENT);
+  for (double g : {-32.174, 1.0, 100.0, 1e300}) {  // the host's g: 0.5 to 2 standard g
+    bad = frame(0.05);
+    bad.accel_kind = WASHOUT_ACCEL_SPECIFIC_FORCE;
+    bad.gravity = g;
+    EXPECT_EQ(washout_step(a.f, &bad, &o), WASHOUT_INVALID_ARGUMENT) << g;
+  }
   EXPECT_EQ(std::memcmp(&before, &o, sizeof o), 0) << "a refused frame wrote the output";
   in = frame(0.05);
   in.dt = 0.05 * (1 + 5e-4);  // within the replay's 0.1 % jitter

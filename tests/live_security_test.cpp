@@ -312,5 +312,17 @@ TEST(LiveSecurity, EventsAreBounded) {
   EXPECT_EQ(r.bridge.counts().controls_refused, 100000U);
 }
 
+// The log stops at its bound, counting what it did not write.
+TEST(LiveSecurity, LogIsBounded) {
+  std::ostringstream os;
+  replay::CsvSink csv(os);
+  live::LimitedSink log(csv, 3);
+  log.columns({"a", "b"});
+  const double row[2] = {1.0, 2.0};
+  for (int k = 0; k < 10; ++k) log.row(row);
+  EXPECT_EQ(os.str(), "a,b\n1,2\n1,2\n1,2\n");
+  EXPECT_EQ(log.rows(), 10U);
+}
+
 }  // namespace
 }  // namespace washout

@@ -152,5 +152,42 @@ TEST(MachineFile, BadFilesNameFileAndKey) {
   EXPECT_THROW((void)machine_file::load("no-such-machine"), machine_file::MachineFileError);
 }
 
+// A hostile file is refused naming the file, before anything is built from it: nested
+// 100 000 deep (which crashed nlohmann's serializer), a key twice, a number past double's
+// range, a file over the size limit, and limits no machine has.
+TEST(MachineFile, HostileFilesAreRefusedNamingTheFile) {
+  std::ostringstream good;
+  machine_file::write(good, report_gantry());
+  const std::string g = good.str();
+  auto replace = [&](const std::string& from, const std::string& to) {
+    std::string s = g;
+    s.replace(s.find(from), from.size(), to);
+    return s;
+  };
+  const std::vector<std::pair<std::string, std::pair<std::string, const char*>>> cases = {
+      {"deep.json", {std::string(100000, '[') + std::string(100000, ']'), "nested deeper than 32"}},
+      {"deep_object.json", {replace("\"source\"", "\"source\": " + std::string(40, '[') +
+                                                       std::string(40, ']') + ", \"x\""),
+                            "nested deeper than 32"}},
+      {"twice.json", {replace("\"park_time\"", "\"engage_time\": 3, \"park_time\""),
+                      "key \"engage_time\" appears twice"}},
+      {"overflow.json", {replace("\"acceleration\": 16.0", "\"acceleration\": 1e309"), "not JSON"}},
+      {"huge.json", {g + std::string(1 << 20, ' '), "larger than 1048576 bytes"}},  // 1 MiB
+      {"travel.json", {replace("\"position\": 10.0", "\"position\": 1e308"),
+                       "gantry.x.position = 1e+308 is invalid"}},
+  };
+  for (const auto& [name, c] : cases) {
+    const std::string path = write_file(name, c.first);
+    try {
+      (void)machine_file::read(path);
+      ADD_FAILURE() << name << " was accepted";
+    } catch (const machine_file::MachineFileError& e) {
+      const std::string msg = e.what();
+      EXPECT_EQ(msg.rfind(path, 0), 0U) << msg;
+      EXPECT_NE(msg.find(c.second), std::string::npos) << name << ": " << msg;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace washout

@@ -11,6 +11,7 @@
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <vector>
 #include <washout/presets.hpp>
 
 #include "preset_file.hpp"
@@ -186,6 +187,32 @@ TEST(ParameterTable, EveryLawParameterRoundTripsThroughAPresetFile) {
     Choices from_file;
     fill_choices(read_preset_file(path), from_file);
     EXPECT_EQ(fields(resolve(from_file, 0.05)), fields(resolve(direct, 0.05)));
+  }
+}
+
+// A hostile preset file is refused naming the file: its "tuned" nested 100 000 deep (it
+// crashed nlohmann's serializer in `replay --preset-file`), a key twice (the last used to
+// win), a number past double's range.
+TEST(ParameterTable, HostilePresetFilesAreRefusedNamingTheFile) {
+  const std::string path = testing::TempDir() + "parameter_table_hostile.json";
+  const std::string head = R"({"algorithm": "quasi-optimum", "preset": "landing-case2-stable", )";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {head + R"("parameters": {}, "tuned": )" + std::string(100000, '[') +
+           std::string(100000, ']') + "}",
+       "nested deeper than 32"},
+      {head + R"("parameters": {"T": 1.0, "T": 2.0}})", "key \"T\" appears twice"},
+      {head + R"("parameters": {"T": 1e309}})", "not JSON"},
+  };
+  for (const auto& [text, expect] : cases) {
+    std::ofstream(path) << text;
+    try {
+      (void)read_preset_file(path);
+      ADD_FAILURE() << expect << ": accepted";
+    } catch (const OptionError& e) {
+      const std::string msg = e.what();
+      EXPECT_NE(msg.find(path), std::string::npos) << msg;
+      EXPECT_NE(msg.find(expect), std::string::npos) << msg;
+    }
   }
 }
 

@@ -13,6 +13,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -509,6 +510,26 @@ TEST(SerialSink, EveryByteArrivesAsSent) {
   sink.send(sent);
   sink.send(sent);
   EXPECT_BYTES(pty.read(2 * sent.size()), sent + sent);
+}
+
+// A controller that stops reading: the port's buffer fills and a write waits no longer
+// than its deadline, then says so (the bridge parks), where it used to block the tick.
+TEST(SerialSink, AStuckLineMissesItsDeadlineInsteadOfBlocking) {
+  Pty pty;
+  ASSERT_FALSE(pty.slave.empty());
+  live::SerialSink sink(pty.slave, 115200, 0.05);
+  const std::string packet(4096, 'x');
+  bool missed = false;
+  double longest = 0;
+  for (int k = 0; k < 1000 && !missed; ++k) {  // a pty buffers some kB: it fills soon
+    const auto t0 = std::chrono::steady_clock::now();
+    missed = !sink.send(packet);
+    longest = std::max(longest, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  }
+  EXPECT_TRUE(missed) << "the master never read, yet every write went through";
+  EXPECT_LT(longest, 0.5) << "a write blocked far past its 0.05-s deadline";
+  (void)pty.read(1 << 20, 50);  // the controller reads again: the line takes packets
+  EXPECT_TRUE(sink.send("y"));
 }
 
 TEST(SerialSink, TheTerminalIsRaw8N1AtTheBaud) {

@@ -84,8 +84,10 @@ namespace detail {
 /// wide of every aircraft: Euler angles as hosts publish them (φ, ψ within ±2π, θ within
 /// ±π/2 and 0.01 rad of rounding), body rates up to 20 rad/s (1 146 °/s, past any roll
 /// rate flown), inertial acceleration up to 30 g on each axis (past what a crew survives),
-/// gravity within 0.5…2 standard g, host time within ±1e10 s.
+/// gravity within 0.5…2 standard g, host time within ±1e10 s; and the law's step a host
+/// may set (its frame interval, or a C host's dt) within 1e-4…0.1 s (10 kHz … 10 Hz).
 struct Plausible {
+  static constexpr double kStepMin = 1e-4, kStepMax = 0.1;  ///< s
   static constexpr double kAngle = 2.0 * M_PI;
   static constexpr double kPitch = 0.5 * M_PI + 0.01;
   static constexpr double kRate = 20.0;                           ///< rad/s

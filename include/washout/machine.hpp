@@ -218,9 +218,22 @@ struct Machine {
     return {ref.position + lever_arm(trig), ref.attitude};
   }
 
+  /// Upper bounds on a machine's numbers, wide of every motion base built (the largest,
+  /// NASA Ames' VMS, travels ±20 ft laterally at 8 ft/s and ±30 ft vertically at 16 ft/s):
+  /// a value beyond them is a typo or a hostile file, and the limit stage would work in
+  /// numbers that mean nothing (a travel of 1e308 froze the axis at 0).  ft, rad, s.
+  struct Bounds {
+    static constexpr double kLength = 100.0;         ///< travel, leg length, joints, head offset
+    static constexpr double kVelocity = 50.0;        ///< ft/s
+    static constexpr double kAcceleration = 322.0;   ///< ft/s², 10 g
+    static constexpr double kAngularVelocity = 2.0 * M_PI;  ///< rad/s
+    static constexpr double kAngularAcceleration = 50.0;    ///< rad/s²
+  };
+
   void validate() const {
     if (name.empty()) fail("name", "is empty");
-    if (!head_offset.allFinite()) fail("head_offset", "is not finite");
+    if (!(head_offset.allFinite() && head_offset.cwiseAbs().maxCoeff() <= Bounds::kLength))
+      fail("head_offset", "must be finite and within 100 ft");
     positive_at_most("engage_time", engage_time, 10.0);
     positive_at_most("park_time", park_time, 10.0);
     if (!(actuator_lag >= 0 && actuator_lag <= 1)) fail("actuator_lag", "must be in [0, 1] s");
@@ -230,9 +243,12 @@ struct Machine {
       for (int i = 0; i < 6; ++i) {
         const AxisLimits& a = gantry.axes[static_cast<std::size_t>(i)];
         const std::string field = std::string("gantry.") + axis[i];
-        positive(field + ".position", a.position);
-        positive(field + ".velocity", a.velocity);
-        positive(field + ".acceleration", a.acceleration);
+        const bool linear = i < 3;
+        positive_at_most(field + ".position", a.position, linear ? Bounds::kLength : M_PI);
+        positive_at_most(field + ".velocity", a.velocity,
+                         linear ? Bounds::kVelocity : Bounds::kAngularVelocity);
+        positive_at_most(field + ".acceleration", a.acceleration,
+                         linear ? Bounds::kAcceleration : Bounds::kAngularAcceleration);
         // The gimbals' F⁻¹ is singular at ψ = ±90°, θ and φ wrap at ±180°.
         if (i >= 3 && !(a.position < M_PI / 2)) fail(field + ".position", "must be < 90 deg");
         if (!(std::abs(park_pose.vector()[i]) <= a.position))
@@ -241,12 +257,15 @@ struct Machine {
     } else if (kind == MachineKind::kHexapod) {
       const Hexapod& h = hexapod;
       for (std::size_t i = 0; i < 6; ++i) {
-        if (!h.base[i].allFinite() || !h.platform[i].allFinite())
-          fail("hexapod joints", "are not finite");
+        if (!h.base[i].allFinite() || !h.platform[i].allFinite() ||
+            std::max(h.base[i].cwiseAbs().maxCoeff(), h.platform[i].cwiseAbs().maxCoeff()) >
+                Bounds::kLength)
+          fail("hexapod joints", "must be finite and within 100 ft");
       }
-      positive("hexapod.leg_min", h.leg_min);
-      positive("hexapod.leg_velocity", h.leg_velocity);
-      positive("hexapod.leg_acceleration", h.leg_acceleration);
+      positive_at_most("hexapod.leg_min", h.leg_min, Bounds::kLength);
+      positive_at_most("hexapod.leg_max", h.leg_max, Bounds::kLength);
+      positive_at_most("hexapod.leg_velocity", h.leg_velocity, Bounds::kVelocity);
+      positive_at_most("hexapod.leg_acceleration", h.leg_acceleration, Bounds::kAcceleration);
       if (!(h.angle_max > 0 && h.angle_max < M_PI / 2))
         fail("hexapod.angle_max", "must be > 0 and < 90 deg");
       if (!(std::isfinite(h.leg_max) && h.leg_max > h.leg_min))

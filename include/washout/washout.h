@@ -72,7 +72,7 @@ typedef struct washout_config {
                             for the quasi-optimum; for the classical, its index weights, heading
                             and law limits, or NULL for the defaults */
   const char *machine;   /* a built-in machine name (washout machines) or a machine file: required */
-  double dt;             /* the nominal frame time, s (> 0) */
+  double dt;             /* the nominal frame time, s: 1e-4 to 0.1 (10 kHz to 10 Hz) */
   int heading;           /* WASHOUT_HEADING_*; 0 takes the default, the yaw washout */
   const char *algorithm; /* "quasi-optimum" or "classical"; NULL: the quasi-optimum.  A later
                             field: a caller whose struct_size ends before it gets the quasi-optimum */
@@ -84,7 +84,7 @@ typedef struct washout_input {
   double attitude[3]; /* phi, theta, psi, rad */
   double accel[3];    /* ft/s^2, as accel_kind says */
   int accel_kind;     /* WASHOUT_ACCEL_* */
-  double gravity;     /* the host's g, ft/s^2, for WASHOUT_ACCEL_SPECIFIC_FORCE (0: 32.174) */
+  double gravity;     /* the host's g, ft/s^2, 16.087 to 64.348 (0.5 to 2 g; 0: 32.174) */
   double omega[3];    /* body rates p, q, r, rad/s */
 } washout_input;
 
@@ -116,6 +116,9 @@ int washout_park(washout_filter *f);
 const char *washout_status_string(int status);
 /* The message of the last failed washout_create on this thread ("" if none). */
 const char *washout_last_error(void);
+/* Frees f; NULL is a no-op.  f is invalid afterwards: a second washout_destroy of the same
+   pointer, or any call with it, is undefined behaviour (as free() twice is); set your
+   pointer to NULL after it. */
 void washout_destroy(washout_filter *f);
 
 #ifdef __cplusplus

@@ -1,9 +1,10 @@
 #include "preset_file.hpp"
 
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <ostream>
 #include <washout/presets.hpp>
+
+#include "json_file.hpp"
 
 namespace washout::app {
 
@@ -22,13 +23,11 @@ bool belongs(const ParameterEntry& e, const std::string& algorithm) {
 }  // namespace
 
 PresetFile read_preset_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw bad(path, "cannot open file");
   nlohmann::json j;
   try {
-    in >> j;
-  } catch (const nlohmann::json::exception& e) {
-    throw bad(path, std::string("not JSON: ") + e.what());
+    j = io::read_json_file(path);
+  } catch (const io::JsonFileError& e) {
+    throw OptionError("--preset-file", e.what());
   }
   PresetFile f;
   if (!j.is_object() || !j.contains("preset") || !j["preset"].is_string() ||

@@ -76,11 +76,13 @@ int sample_from(const washout_filter& f, const washout_input* in, washout::Aircr
   s.attitude = {in->attitude[0], in->attitude[1], in->attitude[2]};
   s.omega = washout::Vector3d(in->omega[0], in->omega[1], in->omega[2]);
   const washout::Vector3d a(in->accel[0], in->accel[1], in->accel[2]);
+  const double g = in->gravity != 0.0 ? in->gravity : washout::hosts::kStandardGravity;
+  using washout::hosts::Plausible;
+  if (!(g >= Plausible::kGravityMin && g <= Plausible::kGravityMax)) return WASHOUT_INVALID_ARGUMENT;
   switch (in->accel_kind) {
     case WASHOUT_ACCEL_INERTIAL: s.accel = a; break;
     case WASHOUT_ACCEL_SPECIFIC_FORCE:
-      s.accel = washout::hosts::inertial_from_specific_force(
-          s.attitude, a, in->gravity != 0.0 ? in->gravity : washout::hosts::kStandardGravity);
+      s.accel = washout::hosts::inertial_from_specific_force(s.attitude, a, g);
       break;
     default: return WASHOUT_INVALID_ARGUMENT;
   }
@@ -130,8 +132,9 @@ int washout_create(const washout_config* config, washout_filter** out) {
   if (config->machine == nullptr) {
     return fail(WASHOUT_UNKNOWN_MACHINE, "washout_create: no machine (a machine is required)");
   }
-  if (!(std::isfinite(config->dt) && config->dt > 0)) {
-    return fail(WASHOUT_INVALID_ARGUMENT, "washout_create: dt must be finite and > 0");
+  using washout::hosts::Plausible;
+  if (!(config->dt >= Plausible::kStepMin && config->dt <= Plausible::kStepMax)) {
+    return fail(WASHOUT_INVALID_ARGUMENT, "washout_create: dt must be within [1e-4, 0.1] s");
   }
   if (config->preset != nullptr && !washout::find_preset(config->preset)) {
     return fail(WASHOUT_UNKNOWN_PRESET,

@@ -189,8 +189,8 @@ enum class Authority {
 };
 
 /// The bounds host time is held to (docs/hosts.md, "Threat model"), s.
-inline constexpr double kMinStep = 1e-4;   ///< the law's step, at least (10 kHz)
-inline constexpr double kMaxStep = 0.1;    ///< the law's step, at most (10 Hz)
+inline constexpr double kMinStep = hosts::Plausible::kStepMin;  ///< the law's step, at least
+inline constexpr double kMaxStep = hosts::Plausible::kStepMax;  ///< the law's step, at most
 inline constexpr double kMaxWatchdog = 2.0;          ///< --watchdog, at most
 inline constexpr double kMaxDefaultWatchdog = 0.5;   ///< the measured watchdog, at most
 inline constexpr double kMaxDelay = 1.0;             ///< --delay, at most

@@ -7,6 +7,8 @@
 #include <ostream>
 #include <set>
 
+#include "json_file.hpp"
+
 namespace washout::machine_file {
 namespace {
 
@@ -86,13 +88,11 @@ double unit(const json& units, const char* key, const std::string& path) {
 }  // namespace
 
 Machine read(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw MachineFileError(path + ": cannot open file");
   json doc;
   try {
-    doc = json::parse(in);
-  } catch (const json::parse_error& e) {
-    throw MachineFileError(path + ": " + e.what());
+    doc = io::read_json_file(path);
+  } catch (const io::JsonFileError& e) {
+    throw MachineFileError(e.what());
   }
   if (!doc.is_object()) throw MachineFileError(path + ": the document must be an object");
   if (!doc.contains("units") || !doc.at("units").is_object())
