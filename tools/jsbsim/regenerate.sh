@@ -28,9 +28,11 @@ for script in "$here"/scripts/*.xml; do
     sed "s|PORT|$port|" "$here/socket.xml" > "$root/socket.xml"
     directives+=(--logdirectivefile=socket.xml)
     if [ -n "${WASHOUT_LIVE_LOG:-}" ]; then
-      # End to end: the stream into the live bridge instead of the recorder.
+      # End to end: the stream into the live bridge instead of the recorder.  JSBSim runs
+      # here as fast as it can, far ahead of the wall clock: --max-time-factor lets it.
       "$cli" live --listen "127.0.0.1:$port" --format jsbsim --machine report-gantry --engage auto \
-        --preset landing-case1-stable --log "$WASHOUT_LIVE_LOG" --idle-timeout 3 --watchdog 1 & recorder=$!
+        --preset landing-case1-stable --log "$WASHOUT_LIVE_LOG" --idle-timeout 3 --watchdog 1 \
+        --max-time-factor 10000 & recorder=$!
     else
       "$here/../udp/record.py" "127.0.0.1:$port" "$out/$name.udp.txt" --idle 3 & recorder=$!
     fi
