@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstring>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -243,6 +244,36 @@ TEST(CInterface, AlgorithmFieldChoosesTheLaw) {
   EXPECT_EQ(washout_create(&c, &f), WASHOUT_INVALID_ARGUMENT);
   EXPECT_NE(std::string(washout_last_error()).find("washout-of-the-week"), std::string::npos);
   EXPECT_EQ(f, nullptr);
+}
+
+// A preset file through washout_config.preset_file: the same filter as its preset and
+// values given one by one (here: a file written with the base preset alone, and one that
+// changes T); its algorithm must agree with the field; an older struct_size ignores it.
+TEST(CInterface, PresetFileFieldTakesTheFile) {
+  const std::string plain = testing::TempDir() + "c_api_plain.json";
+  const std::string with_t = testing::TempDir() + "c_api_T.json";
+  std::ofstream(plain) << R"({"algorithm": "quasi-optimum", "preset": "landing-case2-stable", "parameters": {}})";
+  std::ofstream(with_t) << R"({"algorithm": "quasi-optimum", "preset": "landing-case2-stable", "parameters": {"T": 3}})";
+  washout_config c = config();
+  const std::vector<double> base = run(c, 300);
+  washout_config f = config(nullptr);
+  f.preset_file = plain.c_str();
+  EXPECT_EQ(run(f, 300), base);
+  f.preset_file = with_t.c_str();
+  EXPECT_NE(run(f, 300), base);
+  washout_config older = f;
+  older.struct_size = offsetof(washout_config, preset_file);  // ends before it: never read
+  older.preset = "landing-case2-stable";
+  EXPECT_EQ(run(older, 300), base);
+  washout_filter* filter = nullptr;
+  f.algorithm = "classical";
+  EXPECT_EQ(washout_create(&f, &filter), WASHOUT_UNKNOWN_PRESET);
+  EXPECT_NE(std::string(washout_last_error()).find("not the classical"), std::string::npos);
+  f = config(nullptr);
+  f.preset_file = "/no/such/preset.json";
+  EXPECT_EQ(washout_create(&f, &filter), WASHOUT_UNKNOWN_PRESET);
+  EXPECT_NE(std::string(washout_last_error()).find("/no/such/preset.json"), std::string::npos);
+  EXPECT_EQ(filter, nullptr);
 }
 
 }  // namespace

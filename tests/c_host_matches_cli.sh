@@ -2,8 +2,11 @@
 # A C (and a Fortran) host over the C interface replay a task and a real flight and get
 # the CLI's numbers, exactly: `washout replay INPUT --preset P --machine M --heading washout`;
 # and the C hosts the classical washout (washout_config.algorithm), exactly `washout replay
-# INPUT --algorithm classical [--preset P] --machine M --heading washout`. (The Fortran
-# binding is an older caller: its washout_config ends before the field algorithm.)
+# INPUT --algorithm classical [--preset P] --machine M --heading washout` (the Fortran
+# host takes no algorithm argument: the quasi-optimum).  Then
+# both, given the recommended preset files (data/presets/tuned-*.json, for each law and
+# machine) through washout_config.preset_file, get `washout replay INPUT --preset-file
+# FILE --machine M`'s numbers.
 # Usage: c_host_matches_cli.sh CLI OUTDIR DATA HOST [HOST ...]
 set -euo pipefail
 cli=$1 out=$2 data=$3
@@ -31,5 +34,17 @@ for run in "landing.csv landing-case2-stable report-gantry quasi-optimum" \
     "$host" "$path" "$preset" "$machine" "$out/host.csv" "${host_algorithm[@]}"
     echo -n "$(basename "$host") $input $preset $machine $algorithm: "
     python3 "$here/tools/compare_columns.py" "$out/cli.csv" "$out/host.csv"
+  done
+done
+for machine in report-gantry hexapod-generic; do
+  for algorithm in quasi-optimum classical; do
+    file=$data/presets/tuned-$algorithm-$machine.json
+    path=$out/steep-turn.replay.csv
+    "$cli" replay "$path" --preset-file "$file" --machine "$machine" -o "$out/cli.csv" >/dev/null
+    for host in "$@"; do
+      "$host" "$path" "$file" "$machine" "$out/host.csv"
+      echo -n "$(basename "$host") steep-turn $(basename "$file") $machine: "
+      python3 "$here/tools/compare_columns.py" "$out/cli.csv" "$out/host.csv"
+    done
   done
 done

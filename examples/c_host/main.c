@@ -6,7 +6,11 @@
  * --heading washout` writes in those columns (ALGORITHM classical: `washout replay INPUT
  * --algorithm classical [--preset PRESET] --machine MACHINE --heading washout`).
  *
- * Usage: washout_c_host INPUT.csv PRESET|- MACHINE OUTPUT.csv [quasi-optimum|classical]
+ * PRESET may be a preset file (a path ending in .json, as `washout presets --recommended
+ * MACHINE` names): the same numbers as `washout replay INPUT --preset-file FILE --machine
+ * MACHINE`.
+ *
+ * Usage: washout_c_host INPUT.csv PRESET|FILE.json|- MACHINE OUTPUT.csv [quasi-optimum|classical]
  */
 #include <stdio.h>
 #include <stdlib.h>
@@ -75,7 +79,8 @@ static washout_input input_of(const double row[10], double dt) {
 
 int main(int argc, char **argv) {
   if (argc != 5 && argc != 6) {
-    fprintf(stderr, "usage: %s INPUT.csv PRESET|- MACHINE OUTPUT.csv [quasi-optimum|classical]\n",
+    fprintf(stderr,
+            "usage: %s INPUT.csv PRESET|FILE.json|- MACHINE OUTPUT.csv [quasi-optimum|classical]\n",
             argv[0]);
     return 2;
   }
@@ -96,7 +101,12 @@ int main(int argc, char **argv) {
   washout_config config;
   memset(&config, 0, sizeof config); /* heading 0: the yaw washout */
   config.struct_size = sizeof config;
-  config.preset = strcmp(argv[2], "-") == 0 ? NULL : argv[2]; /* "-": none (the classical's defaults) */
+  const size_t len = strlen(argv[2]);
+  if (len > 5 && strcmp(argv[2] + len - 5, ".json") == 0) {
+    config.preset_file = argv[2]; /* its algorithm, preset and values */
+  } else {
+    config.preset = strcmp(argv[2], "-") == 0 ? NULL : argv[2]; /* "-": the classical's defaults */
+  }
   config.algorithm = argc == 6 ? argv[5] : NULL;                /* NULL: the quasi-optimum */
   config.machine = argv[3];
   config.dt = rows[1][0] - rows[0][0];

@@ -1,8 +1,10 @@
 ! A host in Fortran: replays a trajectory in the replay format through washout's C
 ! interface and writes t,x_c,y_c,z_c,phi_c,theta_c,psi_c, the numbers of
-! `washout replay INPUT --preset PRESET --machine MACHINE --heading washout`.
+! `washout replay INPUT --preset PRESET --machine MACHINE --heading washout`; PRESET may
+! be a preset file (a path ending in .json): then those of `washout replay INPUT
+! --preset-file FILE --machine MACHINE`.
 !
-! Usage: washout_fortran_host INPUT.csv PRESET MACHINE OUTPUT.csv
+! Usage: washout_fortran_host INPUT.csv PRESET|FILE.json MACHINE OUTPUT.csv
 program host
   use, intrinsic :: iso_c_binding
   use washout
@@ -53,7 +55,11 @@ program host
   preset_c = c_string(preset)
   machine_c = c_string(machine)
   config%struct_size = c_sizeof(config)
-  config%preset = c_loc(preset_c)
+  if (len_trim(preset) > 5 .and. preset(max(1, len_trim(preset) - 4):len_trim(preset)) == '.json') then
+    config%preset_file = c_loc(preset_c)
+  else
+    config%preset = c_loc(preset_c)
+  end if
   config%machine = c_loc(machine_c)
   config%dt = rows(1, 2) - rows(1, 1)
   st = washout_create(config, filter)

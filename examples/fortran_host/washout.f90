@@ -21,6 +21,8 @@ module washout
     type(c_ptr) :: machine = c_null_ptr
     real(c_double) :: dt = 0
     integer(c_int) :: heading = WASHOUT_HEADING_DEFAULT
+    type(c_ptr) :: algorithm = c_null_ptr    ! "quasi-optimum" or "classical"; null: the quasi-optimum
+    type(c_ptr) :: preset_file = c_null_ptr  ! a preset file's path, or null (washout.h)
   end type
 
   type, bind(c) :: washout_input

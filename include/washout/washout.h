@@ -76,6 +76,12 @@ typedef struct washout_config {
   int heading;           /* WASHOUT_HEADING_*; 0 takes the default, the yaw washout */
   const char *algorithm; /* "quasi-optimum" or "classical"; NULL: the quasi-optimum.  A later
                             field: a caller whose struct_size ends before it gets the quasi-optimum */
+  const char *preset_file; /* a preset file's path (what `washout tune` writes; `washout presets
+                              --recommended MACHINE` names the recommended one), or NULL: its
+                              algorithm (algorithm, if set, must agree), its preset unless preset
+                              is set (with it preset may be NULL) and its values, as
+                              `washout replay --preset-file` takes it; with heading DEFAULT the
+                              file's (or its preset's) heading stage.  A later field. */
 } washout_config;
 
 typedef struct washout_input {

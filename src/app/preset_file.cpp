@@ -75,4 +75,13 @@ void fill_choices(const PresetFile& f, Choices& c) {
   c.fill_from(f.parameters);
 }
 
+Choices with_preset_file(Choices c, const std::string& path) {
+  const PresetFile f = read_preset_file(path);
+  if (c.algorithm_chosen() && c.algorithm() != f.algorithm)
+    throw bad(path, "a preset of the " + f.algorithm + " washout, not the " + c.algorithm());
+  c.set_algorithm(f.algorithm);
+  fill_choices(f, c);
+  return c;
+}
+
 }  // namespace washout::app

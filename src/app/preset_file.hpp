@@ -31,4 +31,10 @@ void write_preset_file(std::ostream& os, const PresetFile& f);
 /// The file's preset (if none is chosen) and values under `c`: what `c` holds wins.
 void fill_choices(const PresetFile& f, Choices& c);
 
+/// `c` with the preset file at `path` under it, as every front end takes one (the CLI's
+/// --preset-file, washout_config.preset_file, Python's preset_file=): the file's algorithm
+/// (one chosen in `c` must be the file's), its preset unless `c` names one, its values
+/// where `c` has none.  Throws OptionError ("--preset-file") naming the file.
+[[nodiscard]] Choices with_preset_file(Choices c, const std::string& path);
+
 }  // namespace washout::app

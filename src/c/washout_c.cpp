@@ -13,6 +13,7 @@
 
 #include "machine_file.hpp"
 #include "parameter_table.hpp"
+#include "preset_file.hpp"
 #include "replay.hpp"
 #include "washout/hosts.hpp"
 #include "washout/presets.hpp"
@@ -117,17 +118,20 @@ int washout_create(const washout_config* config, washout_filter** out) {
     return fail(WASHOUT_INVALID_ARGUMENT,
                 "washout_create: config is NULL or its struct_size too small");
   }
-  const char* algorithm =
-      config->struct_size >= offsetof(washout_config, algorithm) + sizeof config->algorithm
-          ? config->algorithm
-          : nullptr;
+  // A later field, read only where the caller's struct_size reaches past it.
+  const auto later = [config](std::size_t offset, const char* const washout_config::*field) {
+    return config->struct_size >= offset + sizeof(const char*) ? config->*field : nullptr;
+  };
+  const char* algorithm = later(offsetof(washout_config, algorithm), &washout_config::algorithm);
+  const char* preset_file =
+      later(offsetof(washout_config, preset_file), &washout_config::preset_file);
   const bool classical = algorithm != nullptr && std::strcmp(algorithm, "classical") == 0;
   if (algorithm != nullptr && !classical && std::strcmp(algorithm, "quasi-optimum") != 0) {
     return fail(WASHOUT_INVALID_ARGUMENT, std::string("washout_create: unknown algorithm '") +
                                               algorithm + "' (quasi-optimum or classical)");
   }
-  if (config->preset == nullptr && !classical) {
-    return fail(WASHOUT_UNKNOWN_PRESET, "washout_create: no preset");
+  if (config->preset == nullptr && preset_file == nullptr && !classical) {
+    return fail(WASHOUT_UNKNOWN_PRESET, "washout_create: no preset (nor preset file)");
   }
   if (config->machine == nullptr) {
     return fail(WASHOUT_UNKNOWN_MACHINE, "washout_create: no machine (a machine is required)");
@@ -141,19 +145,27 @@ int washout_create(const washout_config* config, washout_filter** out) {
                 std::string("washout_create: unknown preset '") + config->preset + "'");
   }
   try {
-    // The parameters as `washout replay [--algorithm A] --preset P --heading H` resolves them.
+    // The parameters as `washout replay [--algorithm A] [--preset P] [--preset-file F]
+    // [--heading H]` resolves them.
     washout::app::Choices choices;
-    choices.set_algorithm(classical ? "classical" : "quasi-optimum");
+    if (algorithm != nullptr) choices.set_algorithm(algorithm);
     if (config->preset != nullptr) choices.set_preset(config->preset);
     const char* heading = nullptr;
     switch (config->heading) {
-      case WASHOUT_HEADING_DEFAULT:
+      case WASHOUT_HEADING_DEFAULT: heading = preset_file != nullptr ? nullptr : "washout"; break;
       case WASHOUT_HEADING_WASHOUT: heading = "washout"; break;
       case WASHOUT_HEADING_NONE: heading = "none"; break;
       case WASHOUT_HEADING_INITIAL: heading = "initial"; break;
       default: return fail(WASHOUT_INVALID_ARGUMENT, "washout_create: unknown heading");
     }
-    choices.set_text("heading", heading);
+    if (heading != nullptr) choices.set_text("heading", heading);
+    if (preset_file != nullptr) {
+      try {
+        choices = washout::app::with_preset_file(choices, preset_file);
+      } catch (const washout::app::OptionError& e) {
+        return fail(WASHOUT_UNKNOWN_PRESET, std::string("washout_create: ") + e.what());
+      }
+    }
     const washout::app::Laws laws = washout::app::resolve(choices, config->dt);
     washout::Machine m;
     try {

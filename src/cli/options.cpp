@@ -58,25 +58,13 @@ void ParameterOptions::add_to(CLI::App& app) {
                  "under any option given here");
 }
 
-app::PresetFile ParameterOptions::file() const {
+app::Choices ParameterOptions::with_file() const {
+  if (preset_file.empty()) return choices;
   try {
-    return app::read_preset_file(preset_file);
+    return app::with_preset_file(choices, preset_file);
   } catch (const app::OptionError& e) {
     throw CLI::ValidationError(e.option(), e.what());
   }
-}
-
-app::Choices ParameterOptions::with_file() const {
-  app::Choices c = choices;
-  if (preset_file.empty()) return c;
-  const app::PresetFile f = file();
-  if (c.algorithm_chosen() && c.algorithm() != f.algorithm)
-    throw CLI::ValidationError("--preset-file", preset_file + " is a preset of the " +
-                                                    f.algorithm + " washout, not the " +
-                                                    c.algorithm());
-  c.set_algorithm(f.algorithm);
-  app::fill_choices(f, c);
-  return c;
 }
 
 app::Laws ParameterOptions::resolve(double step) const {

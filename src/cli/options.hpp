@@ -39,9 +39,6 @@ struct ParameterOptions {
   [[nodiscard]] std::optional<Machine> machine() const;
   /// The machine, which the subcommand needs: `why` says what for.
   [[nodiscard]] Machine required_machine(const std::string& why) const;
-
- private:
-  [[nodiscard]] app::PresetFile file() const;
 };
 
 /// One option of the table, into `choices`.

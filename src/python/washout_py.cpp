@@ -14,6 +14,7 @@
 
 #include "machine_file.hpp"
 #include "parameter_table.hpp"
+#include "preset_file.hpp"
 #include "replay.hpp"
 
 namespace py = pybind11;
@@ -60,11 +61,17 @@ double number(const py::handle& v, const std::string& name) {
 
 // The keyword options: the parameter table's names (parameter_table.hpp), in its units; a
 // number as a number or as text with a unit ("0.03Hz"), a vector as a sequence, a word as
-// a string.
+// a string; and preset_file, a preset file under them (app::with_preset_file, as the CLI's
+// --preset-file).
 washout::app::Choices choices_from(const py::kwargs& options) {
   washout::app::Choices c;
+  std::optional<std::string> preset_file;
   for (const auto& [key, value] : options) {
     const std::string name = py::str(key);
+    if (name == "preset_file") {
+      preset_file = py::str(value);
+      continue;
+    }
     const washout::app::ParameterEntry* e = washout::app::find_parameter(name);
     if (!e) throw py::type_error("replay: unknown option '" + name + "'");
     try {
@@ -79,6 +86,13 @@ washout::app::Choices choices_from(const py::kwargs& options) {
       } else {
         c.set(name, number(value, name));
       }
+    } catch (const washout::app::OptionError& err) {
+      throw py::value_error(err.what());
+    }
+  }
+  if (preset_file) {
+    try {
+      c = washout::app::with_preset_file(c, *preset_file);
     } catch (const washout::app::OptionError& err) {
       throw py::value_error(err.what());
     }
@@ -262,12 +276,12 @@ PYBIND11_MODULE(washout, m) {
   m.def("replay", &replay, py::arg("samples"), py::kw_only(), py::arg("summary") = false,
         "Replays an N x 10 array (t, phi, theta, psi, ax, ay, az, p, q, r) as `washout replay` "
         "does with the same options, the keywords of parameters() (preset, machine, h, "
-        "algorithm, T, ...); returns {column name: array}, or with summary=True ({column "
+        "algorithm, T, ...) and preset_file (a preset file under them, as --preset-file); returns {column name: array}, or with summary=True ({column "
         "name: array}, the summary of `replay --summary` as a dict, the referee's "
         "perceived_error in it).");
   py::class_<PyPipeline>(m, "Pipeline")
       .def(py::init<const py::kwargs&>(),
-           "The quasi-optimum's pipeline on a machine: the keywords of parameters(); machine "
+           "The pipeline on a machine: the keywords of parameters() and preset_file; machine "
            "and h required; the heading stage the preset's unless given, as replay's.")
       .def("engage", &PyPipeline::engage, py::arg("frame"))
       .def("step", &PyPipeline::step, py::arg("frame"))

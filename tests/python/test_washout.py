@@ -76,6 +76,26 @@ def test_replay_gives_the_cli_numbers(flight, options, kwargs, tmp_path):
     same(washout.replay(samples(path), **kwargs), cli(path, *options))
 
 
+@pytest.mark.parametrize("machine", ["report-gantry", "hexapod-generic"])
+@pytest.mark.parametrize("law", ["quasi-optimum", "classical"])
+def test_the_recommended_preset_file_gives_the_cli_numbers(machine, law, tmp_path):
+    """What the README recommends (`washout presets --recommended MACHINE`'s files), from
+    Python as from the CLI: replay and the Pipeline."""
+    preset_file = os.path.join(DATA, "presets", f"tuned-{law}-{machine}.json")
+    path = flight_path("jsbsim/steep-turn.jsbsim.csv", tmp_path)
+    ref = cli(path, "--preset-file", preset_file, "--machine", machine)
+    same(washout.replay(samples(path), preset_file=preset_file, machine=machine), ref)
+    x = samples(path)
+    p = washout.Pipeline(preset_file=preset_file, machine=machine, h=x[1, 0] - x[0, 0])
+    p.engage(list(x[0, 1:]))
+    for k in range(200):
+        c = p.step(list(x[k, 1:]))
+        assert c["position"] == [ref["x_c"][k], ref["y_c"][k], ref["z_c"][k]], k
+    with pytest.raises(ValueError, match="not the quasi-optimum|not the classical"):
+        washout.replay(x, preset_file=preset_file, machine=machine,
+                       algorithm="classical" if law == "quasi-optimum" else "quasi-optimum")
+
+
 def test_summary_is_the_clis(tmp_path):
     path = flight_path("jsbsim/steep-turn.jsbsim.csv", tmp_path)
     out, summary = tmp_path / "out.csv", tmp_path / "summary.json"
