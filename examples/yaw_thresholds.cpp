@@ -14,11 +14,10 @@
 //
 //   yaw_thresholds            (docs/perception.md, "A published result compared")
 
-#include <washout/vestibular.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <washout/vestibular.hpp>
 
 int main() {
   using washout::VestibularModel;
@@ -45,8 +44,9 @@ int main() {
     model[i] = threshold(m.canals[2], f[i]);
     short_model[i] = threshold(short_canal, f[i]);
   }
-  std::printf("| f (Hz) | Grabherr et al. (°/s) | model (°/s) | Grabherr / 1 Hz | model / 1 Hz |"
-              " model, τ_S 0.005 s, / 1 Hz |\n|---|---|---|---|---|---|\n");
+  std::printf(
+      "| f (Hz) | Grabherr et al. (°/s) | model (°/s) | Grabherr / 1 Hz | model / 1 Hz |"
+      " model, τ_S 0.005 s, / 1 Hz |\n|---|---|---|---|---|---|\n");
   for (int i = 0; i < 7; ++i)
     std::printf("| %g | %.1f | %.2f | %.2f | %.2f | %.2f |\n", f[i], measured[i], model[i],
                 measured[i] / measured[4], model[i] / model[4], short_model[i] / short_model[4]);

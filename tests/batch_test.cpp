@@ -239,12 +239,14 @@ void expect_near(double batch, double scalar, const std::string& what) {
 // a batch), a listing-mode job and a classical one (alone), a job whose frames hold a NaN
 // (refused mid-flight: the same error), on the gantry and the hexapod.
 TEST(ReplayMany, EachJobIsItsReplay) {
-  const std::vector<std::vector<Frame>> flights = {
-      frames_of("tracking.csv", 1500), frames_of("landing.csv", 2000), frames_of("pullup.csv", 900)};
+  const std::vector<std::vector<Frame>> flights = {frames_of("tracking.csv", 1500),
+                                                   frames_of("landing.csv", 2000),
+                                                   frames_of("pullup.csv", 900)};
   std::vector<Frame> broken = flights[1];
   broken[700].sample.accel.y() = std::numeric_limits<double>::quiet_NaN();
   for (const Machine& machine : {report_gantry(), hexapod_generic()}) {
-    const Machine other = machine.kind == MachineKind::kGantry ? hexapod_generic() : report_gantry();
+    const Machine other =
+        machine.kind == MachineKind::kGantry ? hexapod_generic() : report_gantry();
     auto on = [&](const Parameters& p) { return MotionSystem::quasi_optimum(p, machine); };
     std::vector<ReplayJob> jobs;
     for (std::size_t k = 0; k < kStablePresets.size(); ++k)

@@ -252,8 +252,10 @@ TEST(CInterface, AlgorithmFieldChoosesTheLaw) {
 TEST(CInterface, PresetFileFieldTakesTheFile) {
   const std::string plain = testing::TempDir() + "c_api_plain.json";
   const std::string with_t = testing::TempDir() + "c_api_T.json";
-  std::ofstream(plain) << R"({"algorithm": "quasi-optimum", "preset": "landing-case2-stable", "parameters": {}})";
-  std::ofstream(with_t) << R"({"algorithm": "quasi-optimum", "preset": "landing-case2-stable", "parameters": {"T": 3}})";
+  std::ofstream(plain)
+      << R"({"algorithm": "quasi-optimum", "preset": "landing-case2-stable", "parameters": {}})";
+  std::ofstream(with_t)
+      << R"({"algorithm": "quasi-optimum", "preset": "landing-case2-stable", "parameters": {"T": 3}})";
   washout_config c = config();
   const std::vector<double> base = run(c, 300);
   washout_config f = config(nullptr);

@@ -149,7 +149,8 @@ TEST(Laws, ImplicitShrinkageMinimisesItsObjective) {
   int inside = 0;
   for (int i = 0; i < 60; ++i) {
     const Vector3d c = random_vector(rng, i % 5 == 0 ? 0.3 : 4.0);
-    const Vector3d a(1.0 + 60.0 * unit(rng), 1.0 + 3.0 * unit(rng), 1.0 + 400.0 * unit(rng) * unit(rng));
+    const Vector3d a(1.0 + 60.0 * unit(rng), 1.0 + 3.0 * unit(rng),
+                     1.0 + 400.0 * unit(rng) * unit(rng));
     const double R = (i % 4 == 0) ? 0.0 : 2.0 * unit(rng);
     auto objective = [&](const Vector3d& u) {
       return 0.5 * u.dot(a.cwiseProduct(u)) - c.dot(u) + R * u.norm();

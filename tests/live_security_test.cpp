@@ -26,7 +26,8 @@ const live::Source kRemote{0xc0000201U, 5600};  // 192.0.2.1: TEST-NET-1, not lo
 // A host at 20 Hz (every 6th frame of the 120-Hz recording) and a platform at 60 Hz; the
 // wall clock advances a tick at a time.
 struct Rig {
-  explicit Rig(live::Options o = {}) : bridge(at_60_hz(o), machine, factory(machine), nullptr, &events) {}
+  explicit Rig(live::Options o = {})
+      : bridge(at_60_hz(o), machine, factory(machine), nullptr, &events) {}
   static live::Options at_60_hz(live::Options o) {
     o.rate = 60.0;
     return o;
@@ -46,14 +47,17 @@ struct Rig {
     }
   }
   void run(double seconds, bool host = true) {
-    run(seconds, [] {}, host);
+    run(
+        seconds, [] {}, host);
   }
   [[nodiscard]] bool moved_since(std::size_t from) const {
     for (std::size_t i = from; i < states.size(); ++i)
       if (states[i] == MachineState::kEngaging || states[i] == MachineState::kRunning) return true;
     return false;
   }
-  std::string owner(const char* word) { return bridge.control(word, live::Authority::kOwner, "test"); }
+  std::string owner(const char* word) {
+    return bridge.control(word, live::Authority::kOwner, "test");
+  }
   std::string anyone(const char* word) {
     return bridge.control(word, live::Authority::kAllowed, "127.0.0.1:6000");
   }
@@ -126,9 +130,10 @@ TEST(LiveSecurity, SecondSenderDrivesNothing) {
   std::vector<Pose> a, b;
   alone.run(10.0, [&] { a.push_back(alone.bridge.pipeline_command().reference); });
   std::size_t k = 0;
-  std::vector<std::string> names = {"<LABELS>", "Time", "a-pilot-z-ft sec2", "a-pilot-y-ft sec2",
-                                    "a-pilot-x-ft sec2", "phi-rad", "theta-rad", "psi-rad",
-                                    "p-rad sec", "q-rad sec", "r-rad sec"};
+  std::vector<std::string> names = {
+      "<LABELS>",          "Time",      "a-pilot-z-ft sec2", "a-pilot-y-ft sec2",
+      "a-pilot-x-ft sec2", "phi-rad",   "theta-rad",         "psi-rad",
+      "p-rad sec",         "q-rad sec", "r-rad sec"};
   std::string permuted;
   for (const std::string& n : names) permuted += (permuted.empty() ? "" : ",") + n;
   attacked.run(10.0, [&] {
@@ -202,9 +207,9 @@ TEST(LiveSecurity, ImplausibleFramesAreRefused) {
            ",0,0," + std::to_string(p) + ",0,0," + std::to_string(g) + ",100\n";
   };
   const live::Counts before = r.bridge.counts();
-  for (const std::string& d : {frame(t, 1e4, 0, 0, 32.17), frame(t, 0, 1e300, 0, 32.17),
-                               frame(t, 0, 0, 1e6, 32.17), frame(t, 0, 0, 0, 1e6),
-                               frame(1e300, 0, 0, 0, 32.17)})
+  for (const std::string& d :
+       {frame(t, 1e4, 0, 0, 32.17), frame(t, 0, 1e300, 0, 32.17), frame(t, 0, 0, 1e6, 32.17),
+        frame(t, 0, 0, 0, 1e6), frame(1e300, 0, 0, 0, 32.17)})
     r.bridge.receive(d, r.now, kHost);
   EXPECT_EQ(r.bridge.counts().implausible - before.implausible, 5U);
   EXPECT_EQ(r.bridge.counts().frames, before.frames);
@@ -261,10 +266,13 @@ TEST(LiveSecurity, HostFarAheadOfTheWallClockParks) {
   r.run(3.0);
   ASSERT_TRUE(r.moved_since(0));
   // Ten frames a tick: 10x real time.
-  r.run(3.0, [&] {
-    for (int k = 0; k < 10 && r.next < r.lines.size(); ++k, r.next += 6)
-      r.bridge.receive(r.lines[r.next], r.now, kHost);
-  }, false);
+  r.run(
+      3.0,
+      [&] {
+        for (int k = 0; k < 10 && r.next < r.lines.size(); ++k, r.next += 6)
+          r.bridge.receive(r.lines[r.next], r.now, kHost);
+      },
+      false);
   EXPECT_GE(r.bridge.counts().ahead, 1U);
   EXPECT_NE(r.bridge.pipeline_state(), MachineState::kRunning);
 }

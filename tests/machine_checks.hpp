@@ -64,7 +64,8 @@ inline void expect_within(const std::vector<Vector6d>& q, const Vector6d& lo, co
 // acceleration is above 10⁻³ of the actuator's limit both times.  A command that follows a
 // smooth flight reverses on a few per cent, a white-noise rate on two thirds, a limit cycle
 // at the step frequency on all.
-inline double acceleration_reversals(const std::vector<Vector6d>& q, int i, double a_max, double h) {
+inline double acceleration_reversals(const std::vector<Vector6d>& q, int i, double a_max,
+                                     double h) {
   const double floor = 1e-3 * a_max * h * h;
   std::size_t counted = 0, reversed = 0;
   for (std::size_t k = 3; k < q.size(); ++k) {

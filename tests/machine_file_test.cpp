@@ -166,15 +166,18 @@ TEST(MachineFile, HostileFilesAreRefusedNamingTheFile) {
   };
   const std::vector<std::pair<std::string, std::pair<std::string, const char*>>> cases = {
       {"deep.json", {std::string(100000, '[') + std::string(100000, ']'), "nested deeper than 32"}},
-      {"deep_object.json", {replace("\"source\"", "\"source\": " + std::string(40, '[') +
-                                                       std::string(40, ']') + ", \"x\""),
-                            "nested deeper than 32"}},
-      {"twice.json", {replace("\"park_time\"", "\"engage_time\": 3, \"park_time\""),
-                      "key \"engage_time\" appears twice"}},
+      {"deep_object.json",
+       {replace("\"source\"",
+                "\"source\": " + std::string(40, '[') + std::string(40, ']') + ", \"x\""),
+        "nested deeper than 32"}},
+      {"twice.json",
+       {replace("\"park_time\"", "\"engage_time\": 3, \"park_time\""),
+        "key \"engage_time\" appears twice"}},
       {"overflow.json", {replace("\"acceleration\": 16.0", "\"acceleration\": 1e309"), "not JSON"}},
       {"huge.json", {g + std::string(1 << 20, ' '), "larger than 1048576 bytes"}},  // 1 MiB
-      {"travel.json", {replace("\"position\": 10.0", "\"position\": 1e308"),
-                       "gantry.x.position = 1e+308 is invalid"}},
+      {"travel.json",
+       {replace("\"position\": 10.0", "\"position\": 1e308"),
+        "gantry.x.position = 1e+308 is invalid"}},
   };
   for (const auto& [name, c] : cases) {
     const std::string path = write_file(name, c.first);

@@ -7,11 +7,11 @@
 #include <algorithm>
 #include <cstdio>
 #include <string>
-#include "parallel.hpp"
 #include <vector>
 
 #include "judge.hpp"
 #include "optimum.hpp"
+#include "parallel.hpp"
 
 namespace washout::optimum {
 namespace {
@@ -52,8 +52,8 @@ TEST(Optimum, NoWashoutBeatsItOnTheTasksAndTheRealFlights) {
     EXPECT_LT(v.E_opt, v.E_fixed) << v.flight << " on " << v.machine;
     // Where a washout is perfect (E = 0), the optimiser stops within its tolerance of 0.
     for (const judge::Score& s : v.scores)
-      EXPECT_GE(s.E, v.E_opt - 1e-6) << s.name << " beats the optimum on " << v.flight << ", "
-                                     << v.machine;
+      EXPECT_GE(s.E, v.E_opt - 1e-6)
+          << s.name << " beats the optimum on " << v.flight << ", " << v.machine;
   }
 }
 

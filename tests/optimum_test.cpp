@@ -10,10 +10,10 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
-#include "parallel.hpp"
 
 #include "judge.hpp"
 #include "machine_checks.hpp"
+#include "parallel.hpp"
 
 namespace washout::optimum {
 namespace {
@@ -65,7 +65,8 @@ TEST_P(OptimumOn, TrajectoryIsInsideAndScoredAsTheReplay) {
   o.max_evaluations = 1500;
   const Result r = solve(frames, h, 32.174, m, o);
   EXPECT_LE(r.violation, 0.0);
-  replay::Session session(replay::MotionSystem::playback(PlaybackLaw(r.law, h, 32.174), Parameters{}, m));
+  replay::Session session(
+      replay::MotionSystem::playback(PlaybackLaw(r.law, h, 32.174), Parameters{}, m));
   std::vector<Vector6d> actuators;
   for (const replay::Frame& f : frames) {
     session.frame(f);
@@ -142,8 +143,8 @@ TEST(Optimum, NoWashoutBeatsItOnTheFirstSecondsOfEveryFlight) {
     EXPECT_EQ(v.optimum.scouted.size(), v.scores.size() + 1) << v.flight << " on " << v.machine;
     // Where a washout is perfect (E = 0), the optimiser stops within its tolerance of 0.
     for (const judge::Score& s : v.scores)
-      EXPECT_GE(s.E, v.E_opt - 1e-6) << s.name << " beats the optimum on " << v.flight << ", "
-                                     << v.machine;
+      EXPECT_GE(s.E, v.E_opt - 1e-6)
+          << s.name << " beats the optimum on " << v.flight << ", " << v.machine;
   }
 }
 
@@ -163,8 +164,9 @@ TEST(Judge, KendallTauCountsPairs) {
 }
 
 // The sensitivity table's E/E_fixed (every contestant, every case) is exactly each
-// contestant's own session played over the flight, as the judge's table plays it; under Benson et al.'s thresholds the
-// referee's thresholds are theirs (and the ratios differ from the cited set's).
+// contestant's own session played over the flight, as the judge's table plays it; under Benson et
+// al.'s thresholds the referee's thresholds are theirs (and the ratios differ from the cited
+// set's).
 TEST(Judge, SensitivityRatiosAreTheSessions) {
   std::vector<tune::Flight> flights;
   for (const char* file : {"landing.csv", "jsbsim/steep-turn.jsbsim.csv"}) {
@@ -179,7 +181,8 @@ TEST(Judge, SensitivityRatiosAreTheSessions) {
   std::size_t i = 0;
   for (const tune::Flight& f : flights) {
     for (const Machine& m : machines) {
-      const std::vector<Contestant> cs = contestants(report_preset_for(f.name), f.h, WASHOUT_DATA_DIR, m);
+      const std::vector<Contestant> cs =
+          contestants(report_preset_for(f.name), f.h, WASHOUT_DATA_DIR, m);
       ASSERT_EQ(as_is.size(), cs.size());
       for (std::size_t k = 0; k < cs.size(); ++k) {
         replay::Session s = session(cs[k], f.h, m);
@@ -211,7 +214,8 @@ TEST(Judge, TunedPresetsStayInsideAndComeHome) {
     const test::MachineLimits l = test::limits_of(m);
     for (const std::string& file : flights(WASHOUT_DATA_DIR)) {
       const tune::Flight f = load_flight(WASHOUT_DATA_DIR, file);
-      const std::vector<Contestant> cs = contestants(report_preset_for(file), f.h, WASHOUT_DATA_DIR, m);
+      const std::vector<Contestant> cs =
+          contestants(report_preset_for(file), f.h, WASHOUT_DATA_DIR, m);
       for (const std::size_t k : {std::size_t{2}, std::size_t{4}}) {
         SCOPED_TRACE(cs[k].name + " on " + file + ", " + m.name);
         replay::Session s = session(cs[k], f.h, m);

@@ -13,8 +13,8 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cerrno>
+#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <random>
@@ -524,7 +524,8 @@ TEST(SerialSink, AStuckLineMissesItsDeadlineInsteadOfBlocking) {
   for (int k = 0; k < 1000 && !missed; ++k) {  // a pty buffers some kB: it fills soon
     const auto t0 = std::chrono::steady_clock::now();
     missed = !sink.send(packet);
-    longest = std::max(longest, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    longest = std::max(
+        longest, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   }
   EXPECT_TRUE(missed) << "the master never read, yet every write went through";
   EXPECT_LT(longest, 0.5) << "a write blocked far past its 0.05-s deadline";

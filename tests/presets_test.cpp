@@ -100,7 +100,8 @@ TEST(Presets, StableEpsIsTheReportsOrTheFit) {
         << name;
     if (p.eps > base->eps) {
       q.eps = 0.99 * p.eps;
-      EXPECT_GT(replay::replay(frames, replay::MotionSystem::quasi_optimum(q)).peak_excursion(), 6.0)
+      EXPECT_GT(replay::replay(frames, replay::MotionSystem::quasi_optimum(q)).peak_excursion(),
+                6.0)
           << name << ": not the smallest";
     }
   }

@@ -140,8 +140,8 @@ TEST(ErrorMeasure, FalseCuesCostMoreAndTheMeasureIsContinuous) {
     EXPECT_NEAR(wrong - over, (m.false_weight - 1) * (x - theta) / theta_d, 1e-12) << x;
     EXPECT_EQ(cue_error(-x, a, theta, m).kind, CueKind::kFalse);
   }
-  EXPECT_EQ(cue_error(0.05, a, theta, m).kind, CueKind::kMissing);   // nothing felt
-  EXPECT_EQ(cue_error(-0.05, a, theta, m).kind, CueKind::kMissing);  // under θ: not false
+  EXPECT_EQ(cue_error(0.05, a, theta, m).kind, CueKind::kMissing);    // nothing felt
+  EXPECT_EQ(cue_error(-0.05, a, theta, m).kind, CueKind::kMissing);   // under θ: not false
   EXPECT_EQ(cue_error(-0.5, 0.05, theta, m).kind, CueKind::kScaled);  // the aircraft's unfelt
   const double dc = 1e-5;
   double previous = cue_error(-3.0, a, theta, m).e;
@@ -151,7 +151,8 @@ TEST(ErrorMeasure, FalseCuesCostMoreAndTheMeasureIsContinuous) {
     previous = e.e;
   }
   for (double c : {-2.0, -0.5, 0.5, 0.75, 1.5, 2.5}) {
-    const double fd = (cue_error(c + 1e-6, a, theta, m).e - cue_error(c - 1e-6, a, theta, m).e) / 2e-6;
+    const double fd =
+        (cue_error(c + 1e-6, a, theta, m).e - cue_error(c - 1e-6, a, theta, m).e) / 2e-6;
     EXPECT_NEAR(cue_error(c, a, theta, m).de_dc, fd, 1e-6) << c;
   }
 }
@@ -180,9 +181,9 @@ TEST(ErrorMeasure, ThePartsOfESumToE) {
                     e.scaled_cues * e.scaled_cues,
                 e.total * e.total, 1e-12 * e.total * e.total);
     for (const ChannelError& c : e.channels)
-      EXPECT_NEAR(c.rms_false * c.rms_false + c.rms_missing * c.rms_missing +
-                      c.rms_scaled * c.rms_scaled,
-                  c.rms * c.rms, 1e-12 * (c.rms * c.rms + 1e-300));
+      EXPECT_NEAR(
+          c.rms_false * c.rms_false + c.rms_missing * c.rms_missing + c.rms_scaled * c.rms_scaled,
+          c.rms * c.rms, 1e-12 * (c.rms * c.rms + 1e-300));
   }
   auto rotational = [](const PerceivedError& e, double ChannelError::*part) {
     return std::sqrt(e.channels[0].*part * (e.channels[0].*part) +

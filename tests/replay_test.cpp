@@ -168,10 +168,10 @@ TEST(Replay, ScoreOfTheCommandFileIsTheReplaysReferee) {
         CsvSink sink(rows);
         ClassicalParameters c;
         c.h = h;
-        const Summary s = replay(frames,
-                                 classical ? MotionSystem::classical(c, p, m)
-                                           : MotionSystem::quasi_optimum(p, m),
-                                 &sink);
+        const Summary s =
+            replay(frames,
+                   classical ? MotionSystem::classical(c, p, m) : MotionSystem::quasi_optimum(p, m),
+                   &sink);
         const std::string path = write_file("commands.csv", rows.str());
         const Score sc = score(frames, h, p.g, path, m);
         EXPECT_EQ(sc.rows, s.rows);
@@ -269,7 +269,8 @@ TEST(Replay, OmctRealisedPoseIsTheLaggedCommand) {
         const std::complex<double> lag =
             a / (1.0 - (1 - a) * std::exp(std::complex<double>(0, -pt.omega * h)));
         const std::complex<double> H = std::polar(pt.gain, pt.phase_deg * M_PI / 180);
-        const std::complex<double> Hr = std::polar(pt.realised_gain, pt.realised_phase_deg * M_PI / 180);
+        const std::complex<double> Hr =
+            std::polar(pt.realised_gain, pt.realised_phase_deg * M_PI / 180);
         const double tolerance = m.kind == MachineKind::kGantry ? 1e-5 : 1e-2;
         EXPECT_NEAR(std::abs(Hr - H * lag), 0.0, tolerance * std::abs(H))
             << m.name << " at " << pt.omega;

@@ -646,8 +646,7 @@ TEST(Stepper, AttitudeWeightWashesTheAttitudeOutAsItsClosedForm) {
   const double phi0 = 0.3;
   AircraftSampled banked{};
   banked.attitude.phi = phi0;
-  for (const auto& [weight, horizon] :
-       {std::pair{2.0, 1.0}, {2.0, 0.5}, {20.0, 1.0}, {0.0, 1.0}}) {
+  for (const auto& [weight, horizon] : {std::pair{2.0, 1.0}, {2.0, 0.5}, {20.0, 1.0}, {0.0, 1.0}}) {
     p.attitude_weight = weight;
     p.attitude_horizon = horizon;
     const double a = p.omega_floor_sq / p.k * weight, T = horizon * p.T;
@@ -662,7 +661,6 @@ TEST(Stepper, AttitudeWeightWashesTheAttitudeOutAsItsClosedForm) {
     }
   }
 }
-
 
 // The rotation's scale (docs/errata.md item 28) against its closed form: with no angular
 // washout to speak of (k = 10⁸, K_ω = 0) an aircraft rolling at a steady p from level
@@ -688,7 +686,6 @@ TEST(Stepper, RotationScaleScalesTheCabsRate) {
   EXPECT_NEAR(run(0.4), 0.4 * rate * 2.0, 1e-9);
   EXPECT_NEAR(run(1.0), rate * 2.0, 1e-9);
 }
-
 
 // The tilt coordination of item 28 against its closed form: a level aircraft with a
 // sustained forward acceleration a (α_A = (a, 0, −g)), the cab starting level, the law
@@ -747,9 +744,9 @@ TEST(Stepper, TiltCoordinationLowPassesItsTarget) {
 // The bound on the attitude excursion's rate (docs/errata.md item 28(e)) against its
 // closed form: the tilt coordination's level aircraft of the test above, the weight 4
 // (a = 0.4) and the rate bounded to r = 0.5 °/s.  The free law's rate at the rate r,
-// a(T(θ_tc − θ) − (T²/2)r), is above r while θ < 0.105 rad, so for these 5 s the cab's pitch rises as the ramp r·t and its roll stays
-// 0 (10⁻⁷: γ's term, of order ε, is not bounded).  Without the bound it is past twice the
-// ramp's end by then (its τ is 2.25 s).
+// a(T(θ_tc − θ) − (T²/2)r), is above r while θ < 0.105 rad, so for these 5 s the cab's pitch rises
+// as the ramp r·t and its roll stays 0 (10⁻⁷: γ's term, of order ε, is not bounded).  Without the
+// bound it is past twice the ramp's end by then (its τ is 2.25 s).
 TEST(Stepper, AttitudeRateMaxRampsTheTiltAtItsBound) {
   Parameters p = attitude_washout_law();
   p.attitude_weight = 4.0;

@@ -58,7 +58,8 @@ TEST(Tune, OneKnobMatchesADirectScan) {
       c.h = f.h;
       Parameters index = base.quasi;
       index.h = f.h;
-      const replay::Summary s = replay::replay(f.frames, replay::MotionSystem::classical(c, index, m));
+      const replay::Summary s =
+          replay::replay(f.frames, replay::MotionSystem::classical(c, index, m));
       sum += std::log(s.perceived.total / s.perceived_fixed.total);
       excess += std::max(0.0, s.limited_fraction() - 0.02);
     }

@@ -18,16 +18,16 @@
 #include <washout/washout.h>
 
 /* The columns a replay needs, found by name in the header (other columns are skipped). */
-static const char *const kNames[10] = {"t", "phi", "theta", "psi", "ax", "ay", "az", "p", "q", "r"};
+static const char* const kNames[10] = {"t", "phi", "theta", "psi", "ax", "ay", "az", "p", "q", "r"};
 static int column[10];
 
-static int read_header(FILE *in) {
+static int read_header(FILE* in) {
   char line[8192];
   while (fgets(line, sizeof line, in) != NULL) {
     if (line[0] == '#') continue; /* the units line */
     for (int i = 0; i < 10; ++i) column[i] = -1;
     int c = 0;
-    for (char *tok = strtok(line, ",\r\n"); tok != NULL; tok = strtok(NULL, ",\r\n"), ++c) {
+    for (char* tok = strtok(line, ",\r\n"); tok != NULL; tok = strtok(NULL, ",\r\n"), ++c) {
       for (int i = 0; i < 10; ++i) {
         if (strcmp(tok, kNames[i]) == 0) column[i] = c;
       }
@@ -40,14 +40,14 @@ static int read_header(FILE *in) {
   return 0;
 }
 
-static int read_row(FILE *in, double row[10]) {
+static int read_row(FILE* in, double row[10]) {
   char line[8192];
   while (fgets(line, sizeof line, in) != NULL) {
     if (line[0] == '#') continue;
-    char *p = line;
+    char* p = line;
     int found = 0;
     for (int c = 0; *p != '\0' && *p != '\n'; ++c) {
-      char *end = NULL;
+      char* end = NULL;
       const double v = strtod(p, &end);
       if (end == p) return -1;
       for (int i = 0; i < 10; ++i) {
@@ -77,14 +77,14 @@ static washout_input input_of(const double row[10], double dt) {
   return in;
 }
 
-int main(int argc, char **argv) {
+int main(int argc, char** argv) {
   if (argc != 5 && argc != 6) {
     fprintf(stderr,
             "usage: %s INPUT.csv PRESET|FILE.json|- MACHINE OUTPUT.csv [quasi-optimum|classical]\n",
             argv[0]);
     return 2;
   }
-  FILE *in = fopen(argv[1], "r");
+  FILE* in = fopen(argv[1], "r");
   if (in == NULL) {
     fprintf(stderr, "cannot open %s\n", argv[1]);
     return 2;
@@ -107,16 +107,16 @@ int main(int argc, char **argv) {
   } else {
     config.preset = strcmp(argv[2], "-") == 0 ? NULL : argv[2]; /* "-": the classical's defaults */
   }
-  config.algorithm = argc == 6 ? argv[5] : NULL;                /* NULL: the quasi-optimum */
+  config.algorithm = argc == 6 ? argv[5] : NULL; /* NULL: the quasi-optimum */
   config.machine = argv[3];
   config.dt = rows[1][0] - rows[0][0];
-  washout_filter *f = NULL;
+  washout_filter* f = NULL;
   int st = washout_create(&config, &f);
   if (st != WASHOUT_OK) {
     fprintf(stderr, "washout_create: %s: %s\n", washout_status_string(st), washout_last_error());
     return 1;
   }
-  FILE *out = fopen(argv[4], "w");
+  FILE* out = fopen(argv[4], "w");
   if (out == NULL) {
     fprintf(stderr, "cannot write %s\n", argv[4]);
     washout_destroy(f);

@@ -252,14 +252,14 @@ class BatchStepper {
   // Without FMA: the arithmetic, and so every lane's result, is the same as step_here's.
   // (The mask by reference: a vector argument is passed in another way for AVX.)
   __attribute__((target("avx2"), flatten)) std::array<Status, N> step_avx2(const Samples& s,
-                                                                          const Mask& which) {
+                                                                           const Mask& which) {
     return step_here(s, which);
   }
 #endif
 #ifdef WASHOUT_BATCH_AVX512
   // Eight lanes in one AVX-512 register, without FMA (as above: the same arithmetic).
-  __attribute__((target("avx512f"), optimize("fp-contract=off"), flatten))
-  std::array<Status, N> step_avx512(const Samples& s, const Mask& which) {
+  __attribute__((target("avx512f"), optimize("fp-contract=off"), flatten)) std::array<Status, N>
+  step_avx512(const Samples& s, const Mask& which) {
     return step_here(s, which);
   }
 #endif
@@ -292,7 +292,9 @@ class BatchStepper {
     return status;
   }
 
-  static std::string lane_name(std::size_t i) { return "batch lane " + std::to_string(i); }
+  static std::string lane_name(std::size_t i) {
+    return "batch lane " + std::to_string(i);
+  }
   static AircraftSample<Scalar> gather(const Samples& s) {
     AircraftSample<Scalar> raw;
     for (std::size_t i = 0; i < kN; ++i) detail::set_lane<N>(raw, i, s[i]);
@@ -312,9 +314,15 @@ class BatchStepper {
   // stepped, or copies the lanes that did into the shown one.
   std::array<Output, 2> outputs_{};
   std::size_t shown_ = 0;
-  [[nodiscard]] const Output& shown() const { return outputs_[shown_]; }
-  [[nodiscard]] Output& shown() { return outputs_[shown_]; }
-  [[nodiscard]] Output& spare() { return outputs_[shown_ ^ 1U]; }
+  [[nodiscard]] const Output& shown() const {
+    return outputs_[shown_];
+  }
+  [[nodiscard]] Output& shown() {
+    return outputs_[shown_];
+  }
+  [[nodiscard]] Output& spare() {
+    return outputs_[shown_ ^ 1U];
+  }
   Vector3<Scalar> gamma_before_ = Vector3<Scalar>::Zero();
   std::array<bool, N> initialized_{};
   struct Ahead {

@@ -90,9 +90,10 @@ struct Plausible {
   static constexpr double kStepMin = 1e-4, kStepMax = 0.1;  ///< s
   static constexpr double kAngle = 2.0 * M_PI;
   static constexpr double kPitch = 0.5 * M_PI + 0.01;
-  static constexpr double kRate = 20.0;                           ///< rad/s
+  static constexpr double kRate = 20.0;                             ///< rad/s
   static constexpr double kAcceleration = 30.0 * kStandardGravity;  ///< ft/s²
-  static constexpr double kGravityMin = 0.5 * kStandardGravity, kGravityMax = 2.0 * kStandardGravity;
+  static constexpr double kGravityMin = 0.5 * kStandardGravity,
+                          kGravityMax = 2.0 * kStandardGravity;
   static constexpr double kTime = 1e10;  ///< s
 };
 

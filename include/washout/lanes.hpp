@@ -151,7 +151,9 @@ template <class T>
   return c ? a : b;
 }
 /// For a parameter's test: whether it holds in every lane (a bool as it is).
-[[nodiscard]] inline bool all_lanes(bool c) { return c; }
+[[nodiscard]] inline bool all_lanes(bool c) {
+  return c;
+}
 template <int N>
 [[nodiscard]] bool all_lanes(const LaneMask<N>& m) {
   for (std::size_t i = 0; i < std::size_t{N}; ++i) {
@@ -160,7 +162,9 @@ template <int N>
   return true;
 }
 /// Whether it holds in any lane.
-[[nodiscard]] inline bool any_lane(bool c) { return c; }
+[[nodiscard]] inline bool any_lane(bool c) {
+  return c;
+}
 template <int N>
 [[nodiscard]] bool any_lane(const LaneMask<N>& m) {
   for (std::size_t i = 0; i < std::size_t{N}; ++i) {

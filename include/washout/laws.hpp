@@ -123,7 +123,8 @@ template <class Scalar>
   }
   Vector3<Scalar> u;
   for (int j = 0; j < 3; ++j)
-    u[j] = where(shrinks, where(moving, c[j] * rho / (a[j] * rho + threshold), Scalar(0)), plain[j]);
+    u[j] =
+        where(shrinks, where(moving, c[j] * rho / (a[j] * rho + threshold), Scalar(0)), plain[j]);
   return u;
 }
 

@@ -223,9 +223,9 @@ struct Machine {
   /// a value beyond them is a typo or a hostile file, and the limit stage would work in
   /// numbers that mean nothing (a travel of 1e308 froze the axis at 0).  ft, rad, s.
   struct Bounds {
-    static constexpr double kLength = 100.0;         ///< travel, leg length, joints, head offset
-    static constexpr double kVelocity = 50.0;        ///< ft/s
-    static constexpr double kAcceleration = 322.0;   ///< ft/s², 10 g
+    static constexpr double kLength = 100.0;        ///< travel, leg length, joints, head offset
+    static constexpr double kVelocity = 50.0;       ///< ft/s
+    static constexpr double kAcceleration = 322.0;  ///< ft/s², 10 g
     static constexpr double kAngularVelocity = 2.0 * M_PI;  ///< rad/s
     static constexpr double kAngularAcceleration = 50.0;    ///< rad/s²
   };

@@ -18,10 +18,10 @@
 /// (a cue felt in the cab of the sign opposite to the one felt in the aircraft counts w_f
 /// times its excess).  Each sample's ẽ is one of three kinds: false (f > 0), missing
 /// (|c| ≤ θ_i: the cab gives nothing felt), scaled (the rest: the right sign, the wrong
-/// size, or a cue where the aircraft has none).  Each channel's RMS and peak of ẽ over the run and the
-/// RMS of each kind's ẽ; the total E = √(Σ_i RMS_i²), the RMS over time of the vector of
-/// all six, dimensionless, 0 for a perfect cue; and E's parts, false² + missing² + scaled²
-/// = E², exactly.
+/// size, or a cue where the aircraft has none).  Each channel's RMS and peak of ẽ over the run and
+/// the RMS of each kind's ẽ; the total E = √(Σ_i RMS_i²), the RMS over time of the vector of all
+/// six, dimensionless, 0 for a perfect cue; and E's parts, false² + missing² + scaled² = E²,
+/// exactly.
 
 #include <algorithm>
 #include <array>
@@ -158,9 +158,12 @@ class Referee {
       const Sums& s = sums_[i];
       // The scaled part is what the others leave: never below 0 by rounding.
       const double scaled = std::max(s.e2 - s.false2 - s.missing2, 0.0);
-      r.channels[i] = {std::sqrt(s.e2 / n),       s.peak,
-                       std::sqrt(s.raw2 / n),     std::sqrt(s.false2 / n),
-                       std::sqrt(s.missing2 / n), std::sqrt(scaled / n),
+      r.channels[i] = {std::sqrt(s.e2 / n),
+                       s.peak,
+                       std::sqrt(s.raw2 / n),
+                       std::sqrt(s.false2 / n),
+                       std::sqrt(s.missing2 / n),
+                       std::sqrt(scaled / n),
                        s.false_rows};
       total2 += s.e2 / n;
       false2 += s.false2 / n;

@@ -69,7 +69,9 @@ inline void sincos_packet(const Double& x, Double& s, Double& c) {
   s = reinterpret_cast<Double>(((cb & swap) | (sb & ~swap)) ^ ((q & 2U) << 62));
   c = reinterpret_cast<Double>(((sb & swap) | (cb & ~swap)) ^ (((q + 1U) & 2U) << 62));
 }
-inline void sincos2(Double2 x, Double2& s, Double2& c) { sincos_packet<Double2, Bits2>(x, s, c); }
+inline void sincos2(Double2 x, Double2& s, Double2& c) {
+  sincos_packet<Double2, Bits2>(x, s, c);
+}
 }  // namespace detail
 
 /// s[i] = sin x[i], c[i] = cos x[i] for i < N.

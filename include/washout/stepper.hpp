@@ -59,8 +59,8 @@ struct StepOutput {
 template <class Scalar>
 struct LawConstants {
   PvCoefficients<Scalar> pv;  ///< eq. (2.93)
-  Scalar g, h, k, K_beta, K_omega, damping, beta_floor_sq, omega_floor_sq, return_time,
-      return_rate, tilt_rate_max;
+  Scalar g, h, k, K_beta, K_omega, damping, beta_floor_sq, omega_floor_sq, return_time, return_rate,
+      tilt_rate_max;
   Scalar leak_time;    ///< τ_γ (0: no leak)
   Scalar leak_factor;  ///< 1/(1 + h/τ_γ) for the configured h, or 1 without a leak
   // The γ-gain bound's fraction (item 25), the law's own limits (item 26), and the leak
@@ -326,7 +326,8 @@ void step_corrected(const LawConstants<Scalar>& c, const CabState<Scalar>& x,
   out.cab_rates = gimbal_rates(trig_c, rw.omega_c, c.damping);  // eq. (2.101)
   if (any_lane(c.return_time > Scalar(0))) {
     // The attitude's return to neutral (errata item 23), sensed as F·λ̇ like the rest.
-    const Vector3<Scalar> home = return_to_neutral(x.attitude.vector(), c.return_time, c.return_rate);
+    const Vector3<Scalar> home =
+        return_to_neutral(x.attitude.vector(), c.return_time, c.return_rate);
     out.cab_rates += home;
     out.cab_sensed.omega += F_rates(trig_c) * home;
   }
@@ -350,10 +351,10 @@ void step_corrected(const LawConstants<Scalar>& c, const CabState<Scalar>& x,
   const Scalar half_h = h / Scalar(2);
   const Vector3<Scalar> D = tw.gain * (c.pv.velocity + half_h * c.pv.position);
   const Vector3<Scalar> e = out.cab_accel - tw.beta_err;
-  const Vector3<Scalar> xi_end = tw.xi - (h * tw.gain) * c.pv.position.cwiseProduct(x.velocity) -
-                                 h * D.cwiseProduct(e);
-  const Vector3<Scalar> u = shrink_implicit<Scalar>(
-      xi_end, (Scalar(1) + h * D.array()).matrix(), tw.threshold);
+  const Vector3<Scalar> xi_end =
+      tw.xi - (h * tw.gain) * c.pv.position.cwiseProduct(x.velocity) - h * D.cwiseProduct(e);
+  const Vector3<Scalar> u =
+      shrink_implicit<Scalar>(xi_end, (Scalar(1) + h * D.array()).matrix(), tw.threshold);
   Vector3<Scalar> v1 = x.velocity + h * (e + u);
   if (any_lane(c.accel_limit > Scalar(0))) {
     // The realised acceleration (v1 − v)/h within ±LawLimits::accel (law_limits.hpp).
@@ -380,8 +381,7 @@ class Stepper {
   using Output = StepOutput<Scalar>;
 
   /// Validates the parameters (std::invalid_argument naming the field).
-  explicit Stepper(const Parameters& params)
-      : params_((params.validate(), params)), c_(params_) {}
+  explicit Stepper(const Parameters& params) : params_((params.validate(), params)), c_(params_) {}
 
   [[nodiscard]] const Parameters& parameters() const { return params_; }
   [[nodiscard]] bool initialized() const { return initialized_; }
@@ -481,16 +481,16 @@ class Stepper {
     const Matrix3<Scalar> tfm = C_body_inertial(
         AngleTrig<Scalar>::libm(gimbal_from_conventional(AngleTrig<Scalar>::libm(s.attitude))));
     out.aircraft = sense(tfm, s.accel, s.omega, c_.g);
-    const Vector3<Scalar>& alpha_A = out.aircraft.alpha;     // AALFA
-    const Vector3<Scalar>& beta_A = out.aircraft.beta;       // ABETA
+    const Vector3<Scalar>& alpha_A = out.aircraft.alpha;       // AALFA
+    const Vector3<Scalar>& beta_A = out.aircraft.beta;         // ABETA
     const Vector3<Scalar> af = specific_force(s.accel, c_.g);  // AF
     const AngleTrig<Scalar> trig_c = AngleTrig<Scalar>::libm(x.attitude);
     const Matrix3<Scalar> cfm = C_body_inertial(trig_c);  // CFM
 
-    out.p_v = p_v(c_.pv, x.position, x.velocity, s.accel);  // PV
-    const Vector3<Scalar> roa = cfm.transpose() * alpha_A;      // ROA
-    const Scalar abeta2 = beta_A.squaredNorm();                 // ABETA2
-    if (abeta2 == Scalar(0)) return Status::kDivisionByZero;    // ETA divides by ABETA2
+    out.p_v = p_v(c_.pv, x.position, x.velocity, s.accel);    // PV
+    const Vector3<Scalar> roa = cfm.transpose() * alpha_A;    // ROA
+    const Scalar abeta2 = beta_A.squaredNorm();               // ABETA2
+    if (abeta2 == Scalar(0)) return Status::kDivisionByZero;  // ETA divides by ABETA2
     Vector3<Scalar> eta;
     if (c_.K_beta != Scalar(0)) {
       const Vector3<Scalar> rob = cfm.transpose() * beta_A;  // ROB
@@ -520,7 +520,8 @@ class Stepper {
     const Vector3<Scalar> v_mid = x.velocity + (c_.h / Scalar(2)) * accel_prev;
     out.cab.position = x.position + c_.h * v_mid;
     out.cab.velocity = x.velocity + c_.h * out.cab_accel;
-    out.cab.attitude = GimbalAngles<Scalar>::from_vector(x.attitude.vector() + c_.h * out.cab_rates);
+    out.cab.attitude =
+        GimbalAngles<Scalar>::from_vector(x.attitude.vector() + c_.h * out.cab_rates);
     out.cab.gamma = x.gamma + c_.h * out.gamma_rate;
     out.cab.tilt_force = x.tilt_force;  // no tilt coordination in the listing
     return Status::kOk;

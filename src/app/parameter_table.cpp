@@ -16,19 +16,15 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // Where the entries land: a member of the quasi-optimum's Parameters, of the classical's,
 // or of both (the law limits).
-#define QUASI(member)                                                      \
-  [](Laws& l, int, double v) { l.quasi.member = v; }, [](const Laws& l, int) { \
-    return l.quasi.member;                                                 \
-  }
-#define CLASSICAL(member)                                                          \
-  [](Laws& l, int, double v) { l.classical.member = v; }, [](const Laws& l, int) { \
-    return l.classical.member;                                                     \
-  }
-#define BOTH(member)                                                                      \
-  [](Laws& l, int, double v) { l.quasi.member = l.classical.member = v; }, [](const Laws& l, \
-                                                                             int) {        \
-    return l.quasi.member;                                                                \
-  }
+#define QUASI(member)                                 \
+  [](Laws& l, int, double v) { l.quasi.member = v; }, \
+      [](const Laws& l, int) { return l.quasi.member; }
+#define CLASSICAL(member)                                 \
+  [](Laws& l, int, double v) { l.classical.member = v; }, \
+      [](const Laws& l, int) { return l.classical.member; }
+#define BOTH(member)                                                       \
+  [](Laws& l, int, double v) { l.quasi.member = l.classical.member = v; }, \
+      [](const Laws& l, int) { return l.quasi.member; }
 #define WORD nullptr, nullptr
 
 // clang-format off
@@ -162,8 +158,8 @@ std::string format_number(double v) {
 }
 
 void check_bounds(const ParameterEntry& e, std::string_view name, double v) {
-  const bool ok = std::isfinite(v) && (e.lo_open ? v > e.lo : v >= e.lo) &&
-                  (e.hi == kInf || v < e.hi);
+  const bool ok =
+      std::isfinite(v) && (e.lo_open ? v > e.lo : v >= e.lo) && (e.hi == kInf || v < e.hi);
   if (ok) return;
   std::string need = e.lo_open ? "> " + format_number(e.lo) : ">= " + format_number(e.lo);
   if (e.hi != kInf) need += " and < " + format_number(e.hi);
@@ -182,8 +178,8 @@ double parse_number(const ParameterEntry& e, const std::string& text) {
   if (e.unit == "rad/s" && unit == "Hz") return 2 * M_PI * v;
   throw OptionError(e.option(), e.option() + ": unit '" + unit + "' is not " +
                                     (e.unit == "rad/s" ? std::string("Hz or rad/s")
-                                                       : e.unit.empty() ? std::string("none")
-                                                                        : std::string(e.unit)));
+                                     : e.unit.empty()  ? std::string("none")
+                                                       : std::string(e.unit)));
 }
 
 }  // namespace
@@ -199,7 +195,9 @@ std::string ParameterEntry::component(int i) const {
   return components == 1 ? std::string(name) : std::string(name) + kAxes[i];
 }
 
-const std::vector<ParameterEntry>& parameter_table() { return kTable; }
+const std::vector<ParameterEntry>& parameter_table() {
+  return kTable;
+}
 
 const ParameterEntry* find_parameter(std::string_view name, int* component) {
   for (const ParameterEntry& e : kTable) {
@@ -244,8 +242,7 @@ void Choices::set_text(std::string_view name, const std::string& text) {
         std::string list(e->words);
         for (char& c : list)
           if (c == '|') c = ',';
-        throw OptionError(e->option(),
-                          e->option() + ": '" + text + "' is not one of " + list);
+        throw OptionError(e->option(), e->option() + ": '" + text + "' is not one of " + list);
       }
     }
     words[std::string(name)] = text;
@@ -274,10 +271,18 @@ void Choices::fill_from(const Choices& other) {
   words.insert(other.words.begin(), other.words.end());
 }
 
-std::string Choices::preset() const { return word("preset"); }
-std::string Choices::machine() const { return word("machine"); }
-std::string Choices::algorithm() const { return word("algorithm", "quasi-optimum"); }
-bool Choices::algorithm_chosen() const { return words.count("algorithm") > 0; }
+std::string Choices::preset() const {
+  return word("preset");
+}
+std::string Choices::machine() const {
+  return word("machine");
+}
+std::string Choices::algorithm() const {
+  return word("algorithm", "quasi-optimum");
+}
+bool Choices::algorithm_chosen() const {
+  return words.count("algorithm") > 0;
+}
 std::optional<double> Choices::step() const {
   const auto it = numbers.find("h");
   return it == numbers.end() ? std::nullopt : std::optional<double>(it->second);
@@ -358,7 +363,8 @@ std::string parameter_table_markdown() {
                         : e.scope == Scope::kCommon     ? "both"
                                                         : "system";
     std::string name(e.name), dflt, range, tune = "";
-    if (e.components == 3) name += " (" + e.component(0) + ", " + e.component(1) + ", " + e.component(2) + ")";
+    if (e.components == 3)
+      name += " (" + e.component(0) + ", " + e.component(1) + ", " + e.component(2) + ")";
     if (!e.is_number()) {
       range = e.words == "*" ? "a name" : std::string(e.words);
       for (char& c : range)
@@ -384,9 +390,9 @@ std::string parameter_table_markdown() {
       dflt = "none";
     }
     if (e.tune) {
-      tune = e.tune->factor > 0 ? "base ÷/× " + format_number(e.tune->factor)
-                                : "[" + format_number(e.tune->lo) + ", " +
-                                      format_number(e.tune->hi) + "]";
+      tune = e.tune->factor > 0
+                 ? "base ÷/× " + format_number(e.tune->factor)
+                 : "[" + format_number(e.tune->lo) + ", " + format_number(e.tune->hi) + "]";
       if (e.tune->log_scale) tune += ", log";
     }
     md << "| `" << name << "` | " << scope << " | " << (e.unit.empty() ? "" : std::string(e.unit))

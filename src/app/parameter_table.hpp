@@ -58,8 +58,8 @@ struct ParameterEntry {
   /// 1, or 3 for a vector whose components are name_x, name_y, name_z (the CLI takes
   /// --name X,Y,Z; Python name=[x, y, z]; files, --vary and tune the components).
   int components;
-  std::string_view unit;   ///< the user's unit; empty for a number without one
-  double to_library;       ///< user value × to_library = the library's value
+  std::string_view unit;  ///< the user's unit; empty for a number without one
+  double to_library;      ///< user value × to_library = the library's value
   /// For a word (not a number): the values it may take, '|'-separated; empty for a number.
   std::string_view words;
   /// A number's accepted range in the user's unit (open at lo where `lo_open`).
@@ -123,8 +123,8 @@ struct Choices {
 };
 
 /// The laws for step `step`: the preset's (`preset`, or the defaults), the quasi-optimum's
-/// T, eps, k and d required without a preset unless the algorithm is the classical; then every value chosen,
-/// converted to the library's units; the classical's step, g and heading from the
+/// T, eps, k and d required without a preset unless the algorithm is the classical; then every
+/// value chosen, converted to the library's units; the classical's step, g and heading from the
 /// quasi-optimum's.  Both validated.  Throws OptionError.
 [[nodiscard]] Laws resolve(const Choices& c, double step);
 

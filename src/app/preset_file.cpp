@@ -48,8 +48,8 @@ PresetFile read_preset_file(const std::string& path) {
       } else if (!e->is_number() && value.is_string()) {
         f.parameters.set_text(name, value.get<std::string>());
       } else {
-        throw bad(path, "parameter '" + name + "' is not a " +
-                            (e->is_number() ? "number" : "string"));
+        throw bad(path,
+                  "parameter '" + name + "' is not a " + (e->is_number() ? "number" : "string"));
       }
     } catch (const OptionError& err) {
       throw bad(path, err.what());

@@ -79,7 +79,8 @@ int sample_from(const washout_filter& f, const washout_input* in, washout::Aircr
   const washout::Vector3d a(in->accel[0], in->accel[1], in->accel[2]);
   const double g = in->gravity != 0.0 ? in->gravity : washout::hosts::kStandardGravity;
   using washout::hosts::Plausible;
-  if (!(g >= Plausible::kGravityMin && g <= Plausible::kGravityMax)) return WASHOUT_INVALID_ARGUMENT;
+  if (!(g >= Plausible::kGravityMin && g <= Plausible::kGravityMax))
+    return WASHOUT_INVALID_ARGUMENT;
   switch (in->accel_kind) {
     case WASHOUT_ACCEL_INERTIAL: s.accel = a; break;
     case WASHOUT_ACCEL_SPECIFIC_FORCE:
@@ -173,10 +174,9 @@ int washout_create(const washout_config* config, washout_filter** out) {
     } catch (const std::exception& e) {
       return fail(WASHOUT_UNKNOWN_MACHINE, e.what());
     }
-    *out = new washout_filter{
-        washout::replay::build_pipeline(
-            washout::replay::MotionSystem::of(laws, choices.algorithm(), std::move(m))),
-        config->dt};
+    *out = new washout_filter{washout::replay::build_pipeline(washout::replay::MotionSystem::of(
+                                  laws, choices.algorithm(), std::move(m))),
+                              config->dt};
     last_error.clear();
     return WASHOUT_OK;
   } catch (const std::bad_alloc&) {

@@ -96,13 +96,12 @@ int cmd_compare(const TaskOptions& o) {
 class Compare : public Command {
  public:
   CLI::App* add(CLI::App& app) override {
-    CLI::App* c = app.add_subcommand("compare", "quasi-optimum against classical on the three tasks");
+    CLI::App* c =
+        app.add_subcommand("compare", "quasi-optimum against classical on the three tasks");
     o_.add_to(*c, "comparison", "travel both are tuned to");
     return c;
   }
-  int run() override {
-    return cmd_compare(o_);
-  }
+  int run() override { return cmd_compare(o_); }
 
  private:
   TaskOptions o_;
@@ -110,6 +109,8 @@ class Compare : public Command {
 
 }  // namespace
 
-std::unique_ptr<Command> compare_command() { return std::make_unique<Compare>(); }
+std::unique_ptr<Command> compare_command() {
+  return std::make_unique<Compare>();
+}
 
 }  // namespace washout::cli

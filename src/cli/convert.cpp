@@ -55,6 +55,8 @@ class Convert : public Command {
 
 }  // namespace
 
-std::unique_ptr<Command> convert_command() { return std::make_unique<Convert>(); }
+std::unique_ptr<Command> convert_command() {
+  return std::make_unique<Convert>();
+}
 
 }  // namespace washout::cli

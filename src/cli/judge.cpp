@@ -1,12 +1,14 @@
 // washout judge [--out DIR] [--data DIR] [--threads N] [--no-figures]
 // Every washout and the offline optimum on every task and JSBSim flight, both machines.
 
+#include "judge.hpp"
+
 #include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
-#include <cmath>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <map>
@@ -14,7 +16,6 @@
 
 #include "command.hpp"
 #include "csv.hpp"
-#include "judge.hpp"
 #include "options.hpp"
 #include "parallel.hpp"
 
@@ -52,7 +53,8 @@ void write_sensitivity(const std::string& out_dir, const std::string& data_dir,
     std::vector<double> geometric, geometric_base;
     for (std::size_t k = 0; k < r.size(); ++k) {
       double s = 0, sb = 0;
-      for (std::size_t i = 0; i < r[k].size(); ++i) s += std::log(r[k][i]), sb += std::log(base[k][i]);
+      for (std::size_t i = 0; i < r[k].size(); ++i)
+        s += std::log(r[k][i]), sb += std::log(base[k][i]);
       geometric.push_back(std::exp(s / static_cast<double>(r[k].size())));
       geometric_base.push_back(std::exp(sb / static_cast<double>(r[k].size())));
     }
@@ -84,9 +86,8 @@ void write_sensitivity(const std::string& out_dir, const std::string& data_dir,
 // 1 rad/s of each axis's direct OMCT test, and the region), per built-in machine, with the
 // JSBSim flights' contestants (the report row landing-case2-T2) at the OMCT's step:
 // judge-sinacori.csv, and a table after `md`'s.
-void write_sinacori(std::ostringstream& md, const std::string& out_dir,
-                    const std::string& data_dir, unsigned threads,
-                    const char* const (&columns)[5]) {
+void write_sinacori(std::ostringstream& md, const std::string& out_dir, const std::string& data_dir,
+                    unsigned threads, const char* const (&columns)[5]) {
   constexpr double h = 0.01;
   const std::vector<washout::Machine> machines = washout::builtin_machines();
   std::vector<std::vector<washout::judge::Contestant>> cs;
@@ -97,8 +98,8 @@ void write_sinacori(std::ostringstream& md, const std::string& out_dir,
   washout::app::parallel_for(points.size(), threads, [&](std::size_t i) {
     const washout::Machine& m = machines[i / per];
     const washout::judge::Contestant& c = cs[i / per][i % per];
-    points[i] = washout::replay::sinacori([&] { return washout::judge::session(c, h, m); }, m,
-                                          h, Parameters{}.g);
+    points[i] = washout::replay::sinacori([&] { return washout::judge::session(c, h, m); }, m, h,
+                                          Parameters{}.g);
   });
   washout::io::AtomicFile csv((fs::path(out_dir) / "judge-sinacori.csv").string());
   csv.stream() << "machine,washout,axis,gain,phase_deg,region\n";
@@ -112,8 +113,8 @@ void write_sinacori(std::ostringstream& md, const std::string& out_dir,
       char cell[64];
       std::snprintf(cell, sizeof cell, " %.2f, %.0f°; %s |", p.gain, p.phase_deg, p.region.c_str());
       md << cell;
-      csv.stream() << machines[i / per].name << ",\"" << columns[i % per] << "\"," << p.axis
-                   << ',' << p.gain << ',' << p.phase_deg << ',' << p.region << '\n';
+      csv.stream() << machines[i / per].name << ",\"" << columns[i % per] << "\"," << p.axis << ','
+                   << p.gain << ',' << p.phase_deg << ',' << p.region << '\n';
     }
     md << '\n';
   }
@@ -252,8 +253,9 @@ int cmd_judge(const std::string& out_dir, std::string data_dir, unsigned threads
     f.commit();
   }
   std::printf("%s", md.str().c_str());
-  std::printf("%zu flights x machines in %.0f s; wrote %s/judge.csv, judge-channels.csv, judge.md\n", cases.size(),
-              seconds_since(start), out_dir.c_str());
+  std::printf(
+      "%zu flights x machines in %.0f s; wrote %s/judge.csv, judge-channels.csv, judge.md\n",
+      cases.size(), seconds_since(start), out_dir.c_str());
   auto stage = std::chrono::steady_clock::now();
   write_sensitivity(out_dir, data_dir, files, threads, columns);
   std::printf("the other referees in %.0f s\n", seconds_since(stage));
@@ -309,11 +311,10 @@ int cmd_judge(const std::string& out_dir, std::string data_dir, unsigned threads
   washout::app::parallel_for(2, threads, [&](std::size_t i) {
     const washout::judge::Contestant& c = generic[best[i]];
     const auto results = washout::replay::omct(
-        [&] { return washout::judge::session(c, 0.01, hexapod); }, hexapod, 0.01,
-        Parameters{}.g);
+        [&] { return washout::judge::session(c, 0.01, hexapod); }, hexapod, 0.01, Parameters{}.g);
     const fs::path dir = fs::path(out_dir) / ("omct-" + c.algorithm);
-    omct_plotted[i] = run_plotter(
-        "plot_omct.py", {write_omct(results, dir), dir.string(), "--label", c.name + ", hexapod-generic"});
+    omct_plotted[i] = run_plotter("plot_omct.py", {write_omct(results, dir), dir.string(),
+                                                   "--label", c.name + ", hexapod-generic"});
   });
   if (omct_plotted[0] != 0 || omct_plotted[1] != 0) return 1;
   std::printf("the OMCT of %s and of %s on hexapod-generic in %.0f s: %s/omct-*\n",
@@ -350,6 +351,8 @@ class Judge : public Command {
 
 }  // namespace
 
-std::unique_ptr<Command> judge_command() { return std::make_unique<Judge>(); }
+std::unique_ptr<Command> judge_command() {
+  return std::make_unique<Judge>();
+}
 
 }  // namespace washout::cli

@@ -111,8 +111,14 @@ class ParameterTable : public Command {
 
 }  // namespace
 
-std::unique_ptr<Command> presets_command() { return std::make_unique<Presets>(); }
-std::unique_ptr<Command> machines_command() { return std::make_unique<Machines>(); }
-std::unique_ptr<Command> parameters_command() { return std::make_unique<ParameterTable>(); }
+std::unique_ptr<Command> presets_command() {
+  return std::make_unique<Presets>();
+}
+std::unique_ptr<Command> machines_command() {
+  return std::make_unique<Machines>();
+}
+std::unique_ptr<Command> parameters_command() {
+  return std::make_unique<ParameterTable>();
+}
 
 }  // namespace washout::cli

@@ -4,6 +4,8 @@
 // The live bridge (src/live): a host's frames over UDP through the one pipeline, the
 // platform's packets out at its own tick.
 
+#include "live.hpp"
+
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
@@ -11,7 +13,6 @@
 
 #include "command.hpp"
 #include "csv.hpp"
-#include "live.hpp"
 #include "options.hpp"
 #include "platform_output.hpp"
 
@@ -104,12 +105,13 @@ int cmd_live(const washout::live::Options& options, const washout::live::Endpoin
 live::Source host_source(const std::string& text) {
   const std::size_t colon = text.find(':');
   const live::Network n = live::Network::parse(text.substr(0, colon));
-  if (n.mask != 0xffffffffU) throw std::invalid_argument("--host " + text + ": one address, not a network");
+  if (n.mask != 0xffffffffU)
+    throw std::invalid_argument("--host " + text + ": one address, not a network");
   live::Source s{n.address, 0};
   if (colon != std::string::npos) {
     const std::string port = text.substr(colon + 1);
-    if (port.empty() || port.size() > 5 || port.find_first_not_of("0123456789") != std::string::npos ||
-        std::stoi(port) > 65535)
+    if (port.empty() || port.size() > 5 ||
+        port.find_first_not_of("0123456789") != std::string::npos || std::stoi(port) > 65535)
       throw std::invalid_argument("--host " + text + ": the port is not 0-65535");
     s.port = static_cast<std::uint16_t>(std::stoi(port));
   }
@@ -228,13 +230,12 @@ class Live : public Command {
         "engage and the estop's release only from the owner (--owner socket, signals).  A "
         "software estop is a second line: a hardware normally-closed e-stop within the rider's "
         "reach is required.  docs/hosts.md has the packets and the threat model.");
-      options_.add_to(*live);
-      return live;
+    options_.add_to(*live);
+    return live;
   }
 
   int run() override {
-    live_.format =
-        format_ == "jsbsim" ? live::HostFormat::kJsbsim : live::HostFormat::kFlightgear;
+    live_.format = format_ == "jsbsim" ? live::HostFormat::kJsbsim : live::HostFormat::kFlightgear;
     if (!pose_range_.empty()) {
       output_.pose_range.emplace();
       std::copy(pose_range_.begin(), pose_range_.end(), output_.pose_range->begin());
@@ -289,7 +290,11 @@ class Control : public Command {
 
 }  // namespace
 
-std::unique_ptr<Command> live_command() { return std::make_unique<Live>(); }
-std::unique_ptr<Command> control_command() { return std::make_unique<Control>(); }
+std::unique_ptr<Command> live_command() {
+  return std::make_unique<Live>();
+}
+std::unique_ptr<Command> control_command() {
+  return std::make_unique<Control>();
+}
 
 }  // namespace washout::cli

@@ -29,9 +29,8 @@ class Omct : public Command {
     const std::string algorithm = options_.algorithm();
     const auto start = std::chrono::steady_clock::now();
     const replay::MotionSystem system = replay::MotionSystem::of(laws, algorithm, machine);
-    const auto results =
-        replay::omct([&] { return replay::Session(system, nullptr, "omct"); }, *machine, h,
-                     laws.quasi.g);
+    const auto results = replay::omct([&] { return replay::Session(system, nullptr, "omct"); },
+                                      *machine, h, laws.quasi.g);
     const std::string csv = write_omct(results, out_);
     std::printf("%zu tests x %zu frequencies on %s (%s, h %g s) in %.1f s; wrote %s\n",
                 results.size(), replay::omct_frequencies().size(), machine->name.c_str(),
@@ -55,6 +54,8 @@ class Omct : public Command {
 
 }  // namespace
 
-std::unique_ptr<Command> omct_command() { return std::make_unique<Omct>(); }
+std::unique_ptr<Command> omct_command() {
+  return std::make_unique<Omct>();
+}
 
 }  // namespace washout::cli

@@ -1,13 +1,14 @@
 // washout optimum INPUT --machine NAME|FILE -o OUTPUT [--summary S.json]
 // The offline optimum of one flight on one machine, played through the pipeline.
 
+#include "optimum.hpp"
+
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "command.hpp"
 #include "csv.hpp"
-#include "optimum.hpp"
 #include "options.hpp"
 
 namespace washout::cli {
@@ -33,10 +34,9 @@ int cmd_optimum(const std::string& input, const std::string& output, const std::
   std::fprintf(stderr, "\n");
   washout::io::AtomicFile out(output);
   washout::replay::CsvSink sink(out.stream());
-  washout::replay::Session session(
-      washout::replay::MotionSystem::playback(washout::PlaybackLaw(r.law, h, g), Parameters{},
-                                              machine),
-      &sink, input);
+  washout::replay::Session session(washout::replay::MotionSystem::playback(
+                                       washout::PlaybackLaw(r.law, h, g), Parameters{}, machine),
+                                   &sink, input);
   for (const washout::replay::Frame& f : frames) session.frame(f);
   out.commit();
   washout::replay::Summary s = session.summary();
@@ -108,6 +108,8 @@ class Optimum : public Command {
 
 }  // namespace
 
-std::unique_ptr<Command> optimum_command() { return std::make_unique<Optimum>(); }
+std::unique_ptr<Command> optimum_command() {
+  return std::make_unique<Optimum>();
+}
 
 }  // namespace washout::cli

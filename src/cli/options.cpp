@@ -14,7 +14,8 @@ namespace {
 // The entry's help: its documentation, unit, and the values a word takes.
 std::string help(const app::ParameterEntry& e) {
   std::string h(e.doc);
-  if (e.components == 3) h += " (" + e.component(0) + "," + e.component(1) + "," + e.component(2) + ")";
+  if (e.components == 3)
+    h += " (" + e.component(0) + "," + e.component(1) + "," + e.component(2) + ")";
   if (!e.unit.empty()) h += ", " + std::string(e.unit);
   if (!e.is_number() && e.words != "*") {
     std::string w(e.words);
@@ -76,7 +77,9 @@ app::Laws ParameterOptions::resolve(double step) const {
   }
 }
 
-std::optional<Machine> ParameterOptions::machine() const { return load_machine(choices.machine()); }
+std::optional<Machine> ParameterOptions::machine() const {
+  return load_machine(choices.machine());
+}
 
 Machine ParameterOptions::required_machine(const std::string& why) const {
   const std::optional<Machine> m = machine();
@@ -116,8 +119,8 @@ void TaskOptions::add_to(CLI::App& c, std::string default_out, const std::string
 }
 
 std::vector<replay::Frame> TaskOptions::task(const std::string& name, double* step) const {
-  const fs::path folder = fs::exists(fs::path(data) / "tracking.csv") ? fs::path(data)
-                                                                      : fs::path(WASHOUT_DATA_DIR);
+  const fs::path folder =
+      fs::exists(fs::path(data) / "tracking.csv") ? fs::path(data) : fs::path(WASHOUT_DATA_DIR);
   return replay::load_frames((folder / (name + ".csv")).string(), std::nullopt, step);
 }
 
@@ -129,10 +132,11 @@ void print_summary(const replay::Summary& s, const Parameters& p) {
       "RMS beta error %.4f %.4f %.4f ft/s^2; RMS omega error %.5f %.5f %.5f rad/s; S = %.6g\n",
       s.rms_beta.x(), s.rms_beta.y(), s.rms_beta.z(), s.rms_omega.x(), s.rms_omega.y(),
       s.rms_omega.z(), s.S);
-  std::printf("perceived error %.4f thresholds (cab held at neutral: %.4f; docs/perception.md): "
-              "false cues %.4f, missing %.4f, scaled %.4f\n",
-              s.perceived.total, s.perceived_fixed.total, s.perceived.false_cues,
-              s.perceived.missing_cues, s.perceived.scaled_cues);
+  std::printf(
+      "perceived error %.4f thresholds (cab held at neutral: %.4f; docs/perception.md): "
+      "false cues %.4f, missing %.4f, scaled %.4f\n",
+      s.perceived.total, s.perceived_fixed.total, s.perceived.false_cues, s.perceived.missing_cues,
+      s.perceived.scaled_cues);
 }
 
 void print_yardsticks(const replay::Summary& s) {
@@ -159,8 +163,8 @@ void print_limited(const replay::Summary& s) {
 void write_summary(const std::string& path, replay::Summary s, const std::string& optimum_json) {
   if (!optimum_json.empty()) {
     s.optimum_total = replay::read_optimum_total(optimum_json, s.machine, s.rows);
-    const auto n = replay::normalised_score(s.perceived.total, s.perceived_fixed.total,
-                                            s.optimum_total);
+    const auto n =
+        replay::normalised_score(s.perceived.total, s.perceived_fixed.total, s.optimum_total);
     std::printf("normalised score (E - E_opt)/(E_fixed - E_opt) = %s (E_opt %.4f)\n",
                 n ? std::to_string(*n).c_str() : "undefined", *s.optimum_total);
   }

@@ -110,6 +110,8 @@ class Replay : public Command {
 
 }  // namespace
 
-std::unique_ptr<Command> replay_command() { return std::make_unique<Replay>(); }
+std::unique_ptr<Command> replay_command() {
+  return std::make_unique<Replay>();
+}
 
 }  // namespace washout::cli

@@ -73,8 +73,8 @@ class Report : public Command {
       std::snprintf(buf, sizeof buf,
                     "| %s | %s | %s | %g, %g, %g | %s | %s | %s | %.4g | %s | %s | %s | %s | "
                     "%.3f (%.3f) |\n",
-                    name.c_str(), std::string(preset.figure).c_str(), f3(s.peak, 2).c_str(),
-                    p.d_x, p.d_y, p.d_z, s.peak_excursion() <= o_.limit ? "yes" : "no",
+                    name.c_str(), std::string(preset.figure).c_str(), f3(s.peak, 2).c_str(), p.d_x,
+                    p.d_y, p.d_z, s.peak_excursion() <= o_.limit ? "yes" : "no",
                     f3(s.rms_beta, 3).c_str(), f3(s.rms_omega, 4).c_str(), s.S,
                     fit ? io::format_double(fit->eps).c_str() : "none",
                     fit ? f3(fit->summary.peak, 2).c_str() : "",
@@ -82,8 +82,8 @@ class Report : public Command {
                     machine ? (std::to_string(s.limited_rows) + " rows").c_str() : "no machine",
                     s.perceived.total, s.perceived_fixed.total);
       md << buf;
-      csv << name << ',' << task << ',' << preset.case_no << ',' << preset.T << ','
-          << preset.figure << ',' << p.eps;
+      csv << name << ',' << task << ',' << preset.case_no << ',' << preset.T << ',' << preset.figure
+          << ',' << p.eps;
       for (double v : {s.peak.x(), s.peak.y(), s.peak.z(), p.d_x, p.d_y, p.d_z}) csv << ',' << v;
       csv << ',' << (s.peak_excursion() <= o_.limit ? 1 : 0);
       for (double v : {s.rms_beta.x(), s.rms_beta.y(), s.rms_beta.z(), s.rms_omega.x(),
@@ -123,6 +123,8 @@ class Report : public Command {
 
 }  // namespace
 
-std::unique_ptr<Command> report_command() { return std::make_unique<Report>(); }
+std::unique_ptr<Command> report_command() {
+  return std::make_unique<Report>();
+}
 
 }  // namespace washout::cli

@@ -26,14 +26,15 @@ int cmd_score(const std::string& input, const std::string& commands, const std::
   std::printf(
       "perceived error (Telban and Cardullo 2005, in thresholds): total %.4f (false cues "
       "%.4f, missing %.4f, scaled %.4f); cab held at neutral %.4f\n",
-      s.perceived.total, s.perceived.false_cues, s.perceived.missing_cues,
-      s.perceived.scaled_cues, s.perceived_fixed.total);
+      s.perceived.total, s.perceived.false_cues, s.perceived.missing_cues, s.perceived.scaled_cues,
+      s.perceived_fixed.total);
   for (std::size_t i = 0; i < 6; ++i) {
     const washout::ChannelError& c = s.perceived.channels[i];
-    std::printf("  %-3s rms %.4f peak %.4f (raw rms %.4g; false %.4f in %ld rows, missing %.4f, "
-                "scaled %.4f)\n",
-                washout::PerceivedError::kChannels[i], c.rms, c.peak, c.rms_raw, c.rms_false,
-                c.false_rows, c.rms_missing, c.rms_scaled);
+    std::printf(
+        "  %-3s rms %.4f peak %.4f (raw rms %.4g; false %.4f in %ld rows, missing %.4f, "
+        "scaled %.4f)\n",
+        washout::PerceivedError::kChannels[i], c.rms, c.peak, c.rms_raw, c.rms_false, c.false_rows,
+        c.rms_missing, c.rms_scaled);
   }
   if (const auto n = washout::replay::normalised_score(s.perceived.total, s.perceived_fixed.total,
                                                        s.optimum_total)) {
@@ -77,6 +78,8 @@ class Score : public Command {
 
 }  // namespace
 
-std::unique_ptr<Command> score_command() { return std::make_unique<Score>(); }
+std::unique_ptr<Command> score_command() {
+  return std::make_unique<Score>();
+}
 
 }  // namespace washout::cli

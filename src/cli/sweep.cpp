@@ -115,16 +115,16 @@ class Sweep : public Command {
     }
     std::vector<replay::ReplayJob> replays;
     for (const Job& j : jobs)
-      replays.push_back(
-          {&trajectories[j.trajectory], replay::MotionSystem::quasi_optimum(j.laws.quasi, machine)});
+      replays.push_back({&trajectories[j.trajectory],
+                         replay::MotionSystem::quasi_optimum(j.laws.quasi, machine)});
     const auto start = std::chrono::steady_clock::now();
     const unsigned threads = app::threads_for(threads_, replays.size());
     const std::vector<replay::ReplayOutcome> results =
         replay::replay_many(replays, threads, lanes_);
     std::fprintf(stderr,
-                 "%zu parameter sets x %zu trajectories on %u threads, %d lanes, in %.3f s\n",
-                 sets, trajectories.size(), threads,
-                 lanes_ == 0 ? fastest_batch_width() : lanes_, seconds_since(start));
+                 "%zu parameter sets x %zu trajectories on %u threads, %d lanes, in %.3f s\n", sets,
+                 trajectories.size(), threads, lanes_ == 0 ? fastest_batch_width() : lanes_,
+                 seconds_since(start));
     // The columns: the set, the trajectory, every number of the quasi-optimum's (the
     // table's names and units), the measures.
     std::vector<std::string> names;
@@ -140,7 +140,8 @@ class Sweep : public Command {
     for (std::size_t j = 0; j < jobs.size(); ++j) {
       const auto& r = results[j].summary;
       os << jobs[j].set << ',' << inputs_[jobs[j].trajectory];
-      for (const std::string& n : names) os << ',' << io::format_double(app::value(jobs[j].laws, n));
+      for (const std::string& n : names)
+        os << ',' << io::format_double(app::value(jobs[j].laws, n));
       for (double v : {r.peak.x(), r.peak.y(), r.peak.z(), r.rms_beta.x(), r.rms_beta.y(),
                        r.rms_beta.z(), r.rms_omega.x(), r.rms_omega.y(), r.rms_omega.z(), r.S,
                        r.limited_fraction(), r.perceived.total, r.perceived_fixed.total})
@@ -162,6 +163,8 @@ class Sweep : public Command {
 
 }  // namespace
 
-std::unique_ptr<Command> sweep_command() { return std::make_unique<Sweep>(); }
+std::unique_ptr<Command> sweep_command() {
+  return std::make_unique<Sweep>();
+}
 
 }  // namespace washout::cli

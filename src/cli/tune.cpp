@@ -3,6 +3,8 @@
 // Tunes a washout against the referee on some flights, reports on others, writes a preset
 // file (src/judges/tune.hpp).
 
+#include "tune.hpp"
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -11,7 +13,6 @@
 #include "command.hpp"
 #include "csv.hpp"
 #include "options.hpp"
-#include "tune.hpp"
 
 namespace washout::cli {
 
@@ -51,8 +52,8 @@ class Tune : public Command {
     o.starts = starts_;
     o.threads = threads_;
     o.progress = [&](int n, double E, double best) {
-      std::fprintf(stderr, "\revaluation %d/%d: E/E_fixed %.4f, best %.4f   ", n, evaluations_,
-                   E, best);
+      std::fprintf(stderr, "\revaluation %d/%d: E/E_fixed %.4f, best %.4f   ", n, evaluations_, E,
+                   best);
     };
     const auto start = std::chrono::steady_clock::now();
     const std::vector<tune::Knob> knobs = tune::knobs(law, base);
@@ -95,35 +96,35 @@ class Tune : public Command {
     nlohmann::json at_bound = nlohmann::json::array();
     for (std::size_t i = 0; i < knobs.size(); ++i)
       if (r.at_bound[i]) at_bound.push_back(knobs[i].name);
-    file.tuned_json = nlohmann::json{{"optimiser", "NLopt LN_BOBYQA"},
-                                     {"objective", "geometric mean of E/E_fixed"},
-                                     {"machine", machine.name},
-                                     {"flights", names(train)},
-                                     {"hold_out", names(test)},
-                                     {"score_base", num(r.E_start)},
-                                     {"score", num(r.E_best)},
-                                     {"score_base_hold_out", num(ratio_base_test)},
-                                     {"score_hold_out", num(ratio_test)},
-                                     {"E_base", num(E_base_train)},
-                                     {"E", num(E_train)},
-                                     {"E_base_hold_out", num(E_base_test)},
-                                     {"E_hold_out", num(E_test)},
-                                     {"evaluations", r.evaluations},
-                                     {"starts", r.start_best},
-                                     {"start", r.start},
-                                     {"at_bound", at_bound},
-                                     {"stop", r.stop}}
-                          .dump();
+    file.tuned_json = nlohmann::json{
+        {"optimiser", "NLopt LN_BOBYQA"},
+        {"objective", "geometric mean of E/E_fixed"},
+        {"machine", machine.name},
+        {"flights", names(train)},
+        {"hold_out", names(test)},
+        {"score_base", num(r.E_start)},
+        {"score", num(r.E_best)},
+        {"score_base_hold_out", num(ratio_base_test)},
+        {"score_hold_out", num(ratio_test)},
+        {"E_base", num(E_base_train)},
+        {"E", num(E_train)},
+        {"E_base_hold_out", num(E_base_test)},
+        {"E_hold_out", num(E_test)},
+        {"evaluations", r.evaluations},
+        {"starts", r.start_best},
+        {"start", r.start},
+        {"at_bound", at_bound},
+        {"stop", r.stop}}.dump();
     io::AtomicFile f(output_);
     app::write_preset_file(f.stream(), file);
     f.commit();
     std::printf("%s on %s from %s: %d evaluations, %d starts (best from start %d) in %.1f s (%s)\n",
-                algorithm.c_str(), machine.name.c_str(), preset.c_str(), r.evaluations,
-                starts_, r.start, seconds, r.stop.c_str());
+                algorithm.c_str(), machine.name.c_str(), preset.c_str(), r.evaluations, starts_,
+                r.start, seconds, r.stop.c_str());
     std::printf("geometric mean of E/E_fixed over the %zu tuning flights: %.4f -> %.4f\n",
                 train.size(), r.E_start, r.E_best);
-    std::printf("perceived error E, mean over the %zu tuning flights: %.4f -> %.4f\n",
-                train.size(), E_base_train, E_train);
+    std::printf("perceived error E, mean over the %zu tuning flights: %.4f -> %.4f\n", train.size(),
+                E_base_train, E_train);
     if (!test.empty()) {
       std::printf("geometric mean of E/E_fixed on the %zu held-out flights: %.4f -> %.4f\n",
                   test.size(), ratio_base_test, ratio_test);
@@ -142,7 +143,8 @@ class Tune : public Command {
     for (const std::string& path : paths) {
       tune::Flight f{fs::path(path).filename().string(), {}, 0};
       // Without --format, each file's own: JSBSim's logs by their name (*.jsbsim.csv).
-      const bool jsbsim = path.size() > 11 && path.compare(path.size() - 11, 11, ".jsbsim.csv") == 0;
+      const bool jsbsim =
+          path.size() > 11 && path.compare(path.size() - 11, 11, ".jsbsim.csv") == 0;
       const std::string format = !format_.empty() ? format_ : jsbsim ? "jsbsim" : "replay";
       f.frames = replay::load_frames(path, options_.step(), &f.h, input_format(format));
       flights.push_back(std::move(f));
@@ -159,6 +161,8 @@ class Tune : public Command {
 
 }  // namespace
 
-std::unique_ptr<Command> tune_command() { return std::make_unique<Tune>(); }
+std::unique_ptr<Command> tune_command() {
+  return std::make_unique<Tune>();
+}
 
 }  // namespace washout::cli

@@ -28,7 +28,8 @@ nlohmann::json read_json_file(const std::string& path) {
       throw fail("nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
     if (event == Event::object_start) keys.emplace_back();
     if (event == Event::object_end && !keys.empty()) keys.pop_back();
-    if (event == Event::key && !keys.empty() && !keys.back().insert(parsed.get<std::string>()).second)
+    if (event == Event::key && !keys.empty() &&
+        !keys.back().insert(parsed.get<std::string>()).second)
       throw fail("key \"" + parsed.get<std::string>() + "\" appears twice in one object");
     return true;
   };

@@ -69,7 +69,8 @@ std::vector<Contestant> contestants(const std::string& report_preset, double h,
   // classical's defaults at step h (the classical's heading stage and g its own).
   const app::PresetFile tq =
       app::read_preset_file(tuned_preset_file(data_dir, "quasi-optimum", machine));
-  const app::Laws tuned = app::with_values({find_preset(tq.preset)->parameters(h), {}}, tq.parameters);
+  const app::Laws tuned =
+      app::with_values({find_preset(tq.preset)->parameters(h), {}}, tq.parameters);
   out.push_back({"tuned quasi-optimum", "quasi-optimum", tuned.quasi, {}});
   app::Laws c;
   c.classical.h = h;
@@ -188,19 +189,20 @@ Verdict judge(const tune::Flight& flight, const Machine& machine, const std::str
   v.machine = machine.name;
   const double g = Parameters{}.g;
   // The contestants first: their poses sent are the optimum's warm starts.
-  const std::vector<Contestant> cs = contestants(report_preset_for(flight.name), flight.h, data_dir, machine);
+  const std::vector<Contestant> cs =
+      contestants(report_preset_for(flight.name), flight.h, data_dir, machine);
   std::vector<optimum::Start> starts;
   std::vector<replay::Summary> played;
   v.perceived.resize(perceived ? cs.size() + 1 : 0);
   for (std::size_t i = 0; i < cs.size(); ++i) {
     replay::Session s = session(cs[i], flight.h, machine);
     starts.push_back({cs[i].name, {}});
-    played.push_back(play(s, flight.frames, perceived ? &v.perceived[i + 1] : nullptr,
-                          &starts.back().sent));
+    played.push_back(
+        play(s, flight.frames, perceived ? &v.perceived[i + 1] : nullptr, &starts.back().sent));
   }
   v.optimum = optimum::solve(flight.frames, flight.h, g, machine, options, starts);
-  replay::Session opt(
-      replay::MotionSystem::playback(PlaybackLaw(v.optimum.law, flight.h, g), Parameters{}, machine));
+  replay::Session opt(replay::MotionSystem::playback(PlaybackLaw(v.optimum.law, flight.h, g),
+                                                     Parameters{}, machine));
   const replay::Summary so = play(opt, flight.frames, perceived ? &v.perceived[0] : nullptr);
   v.E_opt = so.perceived.total;
   v.optimum_limited_rows = so.limited_rows;

@@ -95,9 +95,9 @@ struct Score {
   std::string name;
   double E = 0;
   std::optional<double> normalised;
-  PerceivedError perceived;       ///< the referee's verdict: E's parts and channels
-  double limited_fraction = 0;    ///< of the rows, where the limit stage changed the command
-  double peak_excursion = 0;      ///< the travel used: max |r_c| on the most-used axis, ft
+  PerceivedError perceived;     ///< the referee's verdict: E's parts and channels
+  double limited_fraction = 0;  ///< of the rows, where the limit stage changed the command
+  double peak_excursion = 0;    ///< the travel used: max |r_c| on the most-used axis, ft
 };
 
 /// Every contestant and the optimum on one flight and machine.
@@ -110,7 +110,7 @@ struct Verdict {
   std::size_t optimum_limited_rows = 0;  ///< rows of it the limit stage changed
   double optimum_limited_fraction = 0, optimum_peak_excursion = 0;  ///< as Score's
   PerceivedError optimum_perceived;                                 ///< E_opt's parts
-  std::vector<Score> scores;             ///< the contestants', in `contestants` order
+  std::vector<Score> scores;  ///< the contestants', in `contestants` order
   /// With `perceived`: per frame, the optimum's (front) then each contestant's.
   std::vector<std::vector<PerceivedRow>> perceived;
 };

@@ -1,9 +1,9 @@
 #include "omct.hpp"
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <complex>
-#include <Eigen/Dense>
 #include <ostream>
 #include <stdexcept>
 
@@ -197,8 +197,7 @@ std::vector<OmctResult> run(const std::function<Session()>& make_session, const 
                             const std::vector<double>& omegas) {
   std::vector<OmctResult> results;
   for (const OmctTest& test : omct_tests()) {
-    if (!tests.empty() && std::find(tests.begin(), tests.end(), test.name) == tests.end())
-      continue;
+    if (!tests.empty() && std::find(tests.begin(), tests.end(), test.name) == tests.end()) continue;
     OmctResult r{test, {}};
     for (double w : omegas) {
       const double A = input_amplitude(test.input, w);
@@ -216,8 +215,8 @@ std::vector<OmctResult> run(const std::function<Session()>& make_session, const 
 
 // The Sinacori–Schroeder plane's axes and the direct test of each.
 const std::pair<const char*, const char*> kSinacoriAxes[] = {
-    {"roll", "roll-roll"},     {"pitch", "pitch-pitch"}, {"yaw", "yaw-yaw"},
-    {"surge", "surge-surge"}, {"sway", "sway-sway"},     {"heave", "heave-heave"}};
+    {"roll", "roll-roll"},    {"pitch", "pitch-pitch"}, {"yaw", "yaw-yaw"},
+    {"surge", "surge-surge"}, {"sway", "sway-sway"},    {"heave", "heave-heave"}};
 
 }  // namespace
 
@@ -267,8 +266,8 @@ std::vector<SinacoriPoint> sinacori(const std::vector<OmctResult>& results) {
 void write_sinacori_csv(std::ostream& os, const std::vector<SinacoriPoint>& points) {
   os << "axis,gain,phase_deg,region\n";
   for (const SinacoriPoint& p : points)
-    os << p.axis << ',' << io::format_double(p.gain) << ',' << io::format_double(p.phase_deg)
-       << ',' << p.region << '\n';
+    os << p.axis << ',' << io::format_double(p.gain) << ',' << io::format_double(p.phase_deg) << ','
+       << p.region << '\n';
 }
 
 }  // namespace washout::replay

@@ -1,11 +1,11 @@
 #include "optimum.hpp"
 
+#include <Eigen/SparseCholesky>
 #include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
 #include <limits>
-#include <Eigen/SparseCholesky>
 #include <nlopt.hpp>
 #include <stdexcept>
 #include <unsupported/Eigen/AutoDiff>
@@ -79,8 +79,7 @@ using ActuatorJacobian = Eigen::Matrix<double, kMaxActuators, 6>;
 // Adds the penalty of x against limit `bound`, in units u = 1/inv_unit, to `pen`:
 // ((|x| − bound)/u)² where |x| > bound; its derivative to `grad`; and keeps the largest
 // |x|/u in `ratio` (the excursion beyond the limit u is ratio − 1).
-void penalise(double x, double bound, double inv_unit, double& pen, double& grad,
-              double& ratio) {
+void penalise(double x, double bound, double inv_unit, double& pen, double& grad, double& ratio) {
   const double ax = std::abs(x);
   ratio = std::max(ratio, ax * inv_unit);
   const double excess = ax - bound;
@@ -417,8 +416,8 @@ struct Problem::Impl {
     // The variables: the steps of the control points, in units of `scale`.
     std::vector<double> z(6 * controls);
     for (Eigen::Index i = 0; i < nc; ++i) {
-      const Vector6d step = i == 0 ? Vector6d(c.row(0).transpose())
-                                   : Vector6d((c.row(i) - c.row(i - 1)).transpose());
+      const Vector6d step =
+          i == 0 ? Vector6d(c.row(0).transpose()) : Vector6d((c.row(i) - c.row(i - 1)).transpose());
       Eigen::Map<Vector6d>(z.data() + 6 * i) = step.cwiseQuotient(scale);
     }
     return z;

@@ -46,11 +46,11 @@
 namespace washout::optimum {
 
 struct Options {
-  double knot_spacing = 0.05;  ///< Δ, s (at least the step h)
-  double margin = 0.02;        ///< fraction of every limit the penalty keeps free
-  double ftol_rel = 1e-8;      ///< L-BFGS stops when a step changes the objective less
-  int max_evaluations = 3000;  ///< per penalty round
-  int rounds = 5;              ///< penalty rounds at most, ρ = 1, 10, 100, …
+  double knot_spacing = 0.05;   ///< Δ, s (at least the step h)
+  double margin = 0.02;         ///< fraction of every limit the penalty keeps free
+  double ftol_rel = 1e-8;       ///< L-BFGS stops when a step changes the objective less
+  int max_evaluations = 3000;   ///< per penalty round
+  int rounds = 5;               ///< penalty rounds at most, ρ = 1, 10, 100, …
   int scout_evaluations = 150;  ///< per start, where there are warm starts
   /// Called after every evaluation of the objective (round, evaluation count, E).
   std::function<void(int, int, double)> progress;
@@ -69,7 +69,7 @@ struct Result {
   int rounds = 0;
   std::size_t variables = 0;
   double seconds = 0;
-  std::string stop;  ///< NLopt's reason for the last round's stop
+  std::string stop;               ///< NLopt's reason for the last round's stop
   std::string start = "neutral";  ///< the start the result was found from
   /// Each start's E after its scouting (neutral first), where there were warm starts.
   std::vector<std::pair<std::string, double>> scouted;

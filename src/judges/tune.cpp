@@ -4,7 +4,6 @@
 #include <cmath>
 #include <nlopt.hpp>
 
-
 namespace washout::tune {
 
 namespace {
@@ -136,8 +135,8 @@ std::vector<Knob> knobs(app::Scope law, const app::Laws& base) {
       const std::string name = e.component(i);
       if (r.factor > 0) {
         const double v = app::value(base, name);
-        k.push_back({name, std::max(v / r.factor, r.lo), std::max(v * r.factor, 2 * r.lo),
-                     r.log_scale});
+        k.push_back(
+            {name, std::max(v / r.factor, r.lo), std::max(v * r.factor, 2 * r.lo), r.log_scale});
       } else {
         k.push_back({name, r.lo, r.hi, r.log_scale});
       }
@@ -189,8 +188,7 @@ double score(app::Scope law, const app::Laws& laws, const std::vector<Flight>& f
     const double ratio =
         o.error.empty() ? o.summary.perceived.total / o.summary.perceived_fixed.total : kRefused;
     sum += std::log(std::isfinite(ratio) ? std::max(ratio, 1e-9) : kRefused);  // E = 0: perfect
-    if (o.error.empty())
-      excess += std::max(0.0, o.summary.limited_fraction() - kLimitedAllowed);
+    if (o.error.empty()) excess += std::max(0.0, o.summary.limited_fraction() - kLimitedAllowed);
   }
   if (out.empty()) return 0.0;
   return std::exp(sum / static_cast<double>(out.size())) * (1 + kLimitedCost * excess);

@@ -42,13 +42,13 @@ struct Options {
   /// BOBYQA runs, each with evaluations/starts: from the base, then from the points of a
   /// Halton sequence over the knobs' ranges (bases 2, 3, 5, …); the best kept.
   int starts = 1;
-  unsigned threads = 0;   ///< 0: all cores
+  unsigned threads = 0;  ///< 0: all cores
   /// Called after every evaluation: its number, E there, the best E so far.
   std::function<void(int, double, double)> progress;
 };
 
 struct Result {
-  std::vector<double> values;  ///< per knob
+  std::vector<double> values;      ///< per knob
   double E_start = 0, E_best = 0;  ///< the objective (`score`) at the base and at `values`
   int evaluations = 0;
   std::string stop;  ///< NLopt's reason, of the run that found `values`
@@ -76,8 +76,9 @@ struct Result {
 /// as `mean_error` replays them (1: as good as a cab that never moves; a refused replay
 /// counts as 1000), times 1 + 20 Σ max(0, ℓ_f − 0.02) over the flights' shares ℓ_f of steps
 /// the limit stage changed: a washout the stage must hold in is not a good one.
-[[nodiscard]] double score(app::Scope law, const app::Laws& laws, const std::vector<Flight>& flights,
-                           const Machine& machine, unsigned threads);
+[[nodiscard]] double score(app::Scope law, const app::Laws& laws,
+                           const std::vector<Flight>& flights, const Machine& machine,
+                           unsigned threads);
 
 /// Mean E over `flights` of law `law` of `laws` (the quasi-optimum or the classical, h set
 /// to each flight's) on the machine, the replays run as replay::replay_many runs them (the

@@ -29,7 +29,8 @@ std::string_view without_newline(std::string_view s) {
 
 // A control word without its trailing blanks and line ends.
 std::string_view trimmed(std::string_view s) {
-  while (!s.empty() && (s.back() == '\n' || s.back() == '\r' || s.back() == ' ')) s.remove_suffix(1);
+  while (!s.empty() && (s.back() == '\n' || s.back() == '\r' || s.back() == ' '))
+    s.remove_suffix(1);
   return s;
 }
 
@@ -91,7 +92,7 @@ Decoded Decoder::decode(std::string_view datagram) {
     return d;
   }
   d.kind = hosts::implausible(d.frame.t, d.frame.sample, gravity) ? Decoded::Kind::kImplausible
-                                                                   : Decoded::Kind::kFrame;
+                                                                  : Decoded::Kind::kFrame;
   return d;
 }
 
@@ -173,7 +174,8 @@ Network Network::parse(const std::string& text) {
     ok = ok && bits >= 1 && bits <= 32;  // /0 would be every address: name them instead
   }
   if (!ok)
-    throw std::invalid_argument("'" + text + "' is not an IPv4 address or network (a.b.c.d[/1-32])");
+    throw std::invalid_argument("'" + text +
+                                "' is not an IPv4 address or network (a.b.c.d[/1-32])");
   Network n;
   n.address = ntohl(a.s_addr);
   n.mask = bits == 32 ? 0xffffffffU : ~((1U << (32 - bits)) - 1U);
@@ -414,8 +416,8 @@ void Bridge::accept(const Decoded& d, double now) {
   }
   using V = replay::FrameClock::Verdict;
   const std::optional<double> before = clock_.last();
-  if (before && (d.frame.t - *before > watchdog_ ||
-                 d.frame.t - *before > double(kMaxStepsPerFrame) * *h_)) {
+  if (before &&
+      (d.frame.t - *before > watchdog_ || d.frame.t - *before > double(kMaxStepsPerFrame) * *h_)) {
     // A jump in host time (a reposition, a restart, a stall longer than the watchdog, or
     // more steps than a frame may fill): never filled step by step; the machine parks and
     // engages anew.
@@ -456,8 +458,7 @@ void Bridge::accept(const Decoded& d, double now) {
   if (!ahead_anchor_) ahead_anchor_.emplace(now, d.frame.t);
   const double host_elapsed = d.frame.t - ahead_anchor_->second;
   const double wall_elapsed = now - ahead_anchor_->first;
-  if (!held_for_step_ &&
-      host_elapsed > options_.max_time_factor * wall_elapsed + watchdog_ + 0.5) {
+  if (!held_for_step_ && host_elapsed > options_.max_time_factor * wall_elapsed + watchdog_ + 0.5) {
     ++counts_.ahead;
     event("host time ran " + io::format_double(host_elapsed) + " s in " +
           io::format_double(wall_elapsed) + " s of wall clock (over " +
@@ -527,8 +528,7 @@ void Bridge::park(const char* why) {
   if (session_->park() == Status::kOk) event(std::string("parking: ") + why);
 }
 
-std::optional<std::string> Bridge::control_datagram(std::string_view datagram,
-                                                    const Source& from) {
+std::optional<std::string> Bridge::control_datagram(std::string_view datagram, const Source& from) {
   if (!options_.allowed(from)) {
     ++counts_.controls_refused;
     event("control datagram from " + from.to_string() + " dropped: not an allowed source");
@@ -538,7 +538,8 @@ std::optional<std::string> Bridge::control_datagram(std::string_view datagram,
   // comparison each, so that the socket drains and no estop behind them is lost.
   const std::string_view word = trimmed(datagram);
   if (word == "status") {
-    status_budget_ = std::min(kStatusReplies, status_budget_ + (now_ - status_clock_) * kStatusReplies);
+    status_budget_ =
+        std::min(kStatusReplies, status_budget_ + (now_ - status_clock_) * kStatusReplies);
     status_clock_ = now_;
     if (status_budget_ < 1.0) {
       ++counts_.controls_refused;
@@ -587,7 +588,8 @@ std::string Bridge::control(std::string_view command, Authority who, const std::
   }
   if (command != "engage" && command != "park")
     return refuse("unknown command (engage, park, estop, status)");
-  if (!owner) return refuse(std::string(command) + " needs the owner (the --owner socket or a signal)");
+  if (!owner)
+    return refuse(std::string(command) + " needs the owner (the --owner socket or a signal)");
   ++counts_.controls;
   if (command == "engage") {
     if (estop_) return refuse("stopped (the owner's park first)");

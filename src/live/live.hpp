@@ -128,36 +128,36 @@ class Decoder {
 
 /// What happened to the datagrams, and what the bridge did.
 struct Counts {
-  std::size_t datagrams = 0;       ///< received
-  std::size_t frames = 0;          ///< accepted and stepped (logged)
-  std::size_t labels = 0;          ///< JSBSim <LABELS> datagrams
-  std::size_t garbage = 0;         ///< a needed field not a finite number, or gravity <= 0
-  std::size_t truncated = 0;       ///< fewer fields than the format or the labels name
-  std::size_t unlabelled = 0;      ///< JSBSim frames before any <LABELS>
-  std::size_t duplicate = 0;       ///< the same time as the last frame
-  std::size_t late = 0;            ///< earlier than the last frame
-  std::size_t filled = 0;          ///< steps filled between frames n > 1 steps apart
-  std::size_t jumps = 0;           ///< frames after a host-time jump beyond the watchdog (parks)
-  std::size_t off_step = 0;        ///< not a whole number of steps after the last
-  std::size_t refused = 0;         ///< the pipeline refused the step
-  std::size_t ignored = 0;         ///< arrived while parking, parked by command, or interrupted
-  std::size_t paused = 0;          ///< FlightGear frames with its freeze flag set
-  std::size_t rate_changes = 0;    ///< times the host's frame rate was seen to change
-  std::size_t not_real_time = 0;   ///< times the host was seen off real time (× 0.8 … 1.25)
-  std::size_t watchdog_parks = 0;  ///< parks because the host fell silent
-  std::size_t idle_steps = 0;      ///< pipeline steps without a frame (frozen, parking)
-  std::size_t starved = 0;         ///< ticks whose playback had caught up (host late)
-  std::size_t commands = 0;        ///< platform packets
-  std::size_t limited = 0;         ///< packets the tick's limit stage changed
-  std::size_t controls = 0;        ///< control commands taken (engage, park, estop, status)
-  std::size_t foreign = 0;         ///< datagrams from a source other than the pinned host
-  std::size_t implausible = 0;     ///< frames outside the plausibility ranges (hosts.hpp)
-  std::size_t labels_refused = 0;  ///< labels after the host's stream began
-  std::size_t bad_step = 0;        ///< measurements of the step outside [kMinStep, kMaxStep]
-  std::size_t ahead = 0;           ///< parks because host time ran ahead of the wall clock
+  std::size_t datagrams = 0;         ///< received
+  std::size_t frames = 0;            ///< accepted and stepped (logged)
+  std::size_t labels = 0;            ///< JSBSim <LABELS> datagrams
+  std::size_t garbage = 0;           ///< a needed field not a finite number, or gravity <= 0
+  std::size_t truncated = 0;         ///< fewer fields than the format or the labels name
+  std::size_t unlabelled = 0;        ///< JSBSim frames before any <LABELS>
+  std::size_t duplicate = 0;         ///< the same time as the last frame
+  std::size_t late = 0;              ///< earlier than the last frame
+  std::size_t filled = 0;            ///< steps filled between frames n > 1 steps apart
+  std::size_t jumps = 0;             ///< frames after a host-time jump beyond the watchdog (parks)
+  std::size_t off_step = 0;          ///< not a whole number of steps after the last
+  std::size_t refused = 0;           ///< the pipeline refused the step
+  std::size_t ignored = 0;           ///< arrived while parking, parked by command, or interrupted
+  std::size_t paused = 0;            ///< FlightGear frames with its freeze flag set
+  std::size_t rate_changes = 0;      ///< times the host's frame rate was seen to change
+  std::size_t not_real_time = 0;     ///< times the host was seen off real time (× 0.8 … 1.25)
+  std::size_t watchdog_parks = 0;    ///< parks because the host fell silent
+  std::size_t idle_steps = 0;        ///< pipeline steps without a frame (frozen, parking)
+  std::size_t starved = 0;           ///< ticks whose playback had caught up (host late)
+  std::size_t commands = 0;          ///< platform packets
+  std::size_t limited = 0;           ///< packets the tick's limit stage changed
+  std::size_t controls = 0;          ///< control commands taken (engage, park, estop, status)
+  std::size_t foreign = 0;           ///< datagrams from a source other than the pinned host
+  std::size_t implausible = 0;       ///< frames outside the plausibility ranges (hosts.hpp)
+  std::size_t labels_refused = 0;    ///< labels after the host's stream began
+  std::size_t bad_step = 0;          ///< measurements of the step outside [kMinStep, kMaxStep]
+  std::size_t ahead = 0;             ///< parks because host time ran ahead of the wall clock
   std::size_t controls_refused = 0;  ///< controls refused (unknown, or not the owner's)
-  std::size_t events_dropped = 0;  ///< event lines over the budget, not written
-  std::size_t late_writes = 0;     ///< packets the platform's wire took past their deadline
+  std::size_t events_dropped = 0;    ///< event lines over the budget, not written
+  std::size_t late_writes = 0;       ///< packets the platform's wire took past their deadline
 };
 
 /// Who sent a datagram: an IPv4 address and port, both in host byte order.
@@ -180,7 +180,9 @@ struct Network {
   [[nodiscard]] static Network parse(const std::string& text);
 };
 /// True for 127.0.0.0/8, the loopback network.
-[[nodiscard]] inline bool is_loopback(std::uint32_t address) { return (address >> 24) == 127U; }
+[[nodiscard]] inline bool is_loopback(std::uint32_t address) {
+  return (address >> 24) == 127U;
+}
 
 /// Who a control comes from.
 enum class Authority {
@@ -191,11 +193,11 @@ enum class Authority {
 /// The bounds host time is held to (docs/hosts.md, "Threat model"), s.
 inline constexpr double kMinStep = hosts::Plausible::kStepMin;  ///< the law's step, at least
 inline constexpr double kMaxStep = hosts::Plausible::kStepMax;  ///< the law's step, at most
-inline constexpr double kMaxWatchdog = 2.0;          ///< --watchdog, at most
-inline constexpr double kMaxDefaultWatchdog = 0.5;   ///< the measured watchdog, at most
-inline constexpr double kMaxDelay = 1.0;             ///< --delay, at most
-inline constexpr double kMaxDefaultDelay = 0.25;     ///< the measured delay, at most (+ a tick)
-inline constexpr long kMaxStepsPerFrame = 1000;      ///< a longer gap is a jump
+inline constexpr double kMaxWatchdog = 2.0;                     ///< --watchdog, at most
+inline constexpr double kMaxDefaultWatchdog = 0.5;              ///< the measured watchdog, at most
+inline constexpr double kMaxDelay = 1.0;                        ///< --delay, at most
+inline constexpr double kMaxDefaultDelay = 0.25;  ///< the measured delay, at most (+ a tick)
+inline constexpr long kMaxStepsPerFrame = 1000;   ///< a longer gap is a jump
 /// The platform's tick rate, Hz.
 inline constexpr double kMinRate = 1.0, kMaxRate = 10000.0;
 
@@ -281,8 +283,8 @@ class Bridge {
   /// The sequence number of the last tick's packet (0 for the first).
   [[nodiscard]] std::uint32_t seq() const { return seq_; }
   /// A control command from `who` (`from` names it in the events): `engage`, `park`,
-  /// `estop` or `status`, trailing blanks and line ends trimmed.  Returns the reply (one line: "ok …", "refused …" or the status
-  /// line); an unknown command is not echoed.
+  /// `estop` or `status`, trailing blanks and line ends trimmed.  Returns the reply (one line: "ok
+  /// …", "refused …" or the status line); an unknown command is not echoed.
   std::string control(std::string_view command, Authority who, const std::string& from);
   /// A datagram on the control socket from `from`: the reply, or std::nullopt (none is
   /// sent: the source is not allowed, or status replies are over their budget of 50 a
@@ -343,19 +345,19 @@ class Bridge {
   std::vector<std::pair<Decoded, double>> measuring_;  // frames (and arrivals) until h is known
   std::optional<replay::Session> session_;
   replay::FrameClock clock_{0.0};
-  double last_frame_time_ = 0.0;  // host time of the last pipeline step
-  std::optional<double> start_;   // wall time of the first tick
+  double last_frame_time_ = 0.0;        // host time of the last pipeline step
+  std::optional<double> start_;         // wall time of the first tick
   std::optional<double> last_stepped_;  // wall time of the last frame taken (the watchdog)
   std::optional<double> last_heard_;    // wall time of the host's last datagram (idle)
   std::optional<Source> host_;
-  bool host_streaming_ = false;          // the host's first frame came
-  std::vector<Source> foreign_said_;     // foreign sources already named in an event
+  bool host_streaming_ = false;       // the host's first frame came
+  std::vector<Source> foreign_said_;  // foreign sources already named in an event
   std::optional<std::pair<double, double>> ahead_anchor_;  // (wall, host) at the engagement
-  bool estop_ = false;                   // the emergency stop's latch
-  double now_ = 0.0;                     // the wall clock, as last told
-  double event_budget_ = 0.0;            // event lines that may be written now
-  std::optional<double> event_clock_;    // wall time the budget was last refilled
-  double status_budget_ = 50.0, status_clock_ = 0.0;  // status replies (control_datagram)
+  bool estop_ = false;                                     // the emergency stop's latch
+  double now_ = 0.0;                                       // the wall clock, as last told
+  double event_budget_ = 0.0;                              // event lines that may be written now
+  std::optional<double> event_clock_;                      // wall time the budget was last refilled
+  double status_budget_ = 50.0, status_clock_ = 0.0;       // status replies (control_datagram)
   std::optional<double> last_status_;
   double idle_clock_ = 0.0;  // wall time the idle steps have reached
   bool slow_ = false;        // frames several steps apart

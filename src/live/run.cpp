@@ -177,8 +177,7 @@ void run(Bridge& bridge, const Options& options, const Endpoints& endpoints,
     }
     if (ready > 0 && (p[2].revents & POLLIN)) {
       drain(owner->fd(), [&](std::string_view d, const sockaddr_storage& from, socklen_t len) {
-        const std::string line =
-            bridge.control(d, Authority::kOwner, "owner socket") + "\n";
+        const std::string line = bridge.control(d, Authority::kOwner, "owner socket") + "\n";
         if (len > sizeof(sa_family_t))  // the sender is bound: it can be answered
           (void)::sendto(owner->fd(), line.data(), line.size(), MSG_DONTWAIT,
                          reinterpret_cast<const sockaddr*>(&from), len);
@@ -187,8 +186,7 @@ void run(Bridge& bridge, const Options& options, const Endpoints& endpoints,
     if (ready > 0 && (p[0].revents & POLLIN)) {
       drain(in.fd, [&](std::string_view d, const sockaddr_storage& from, socklen_t) {
         if (from.ss_family != AF_INET) return;
-        bridge.receive(d, wall_seconds(),
-                       source_of(reinterpret_cast<const sockaddr_in&>(from)));
+        bridge.receive(d, wall_seconds(), source_of(reinterpret_cast<const sockaddr_in&>(from)));
       });
     }
     const double now = wall_seconds();
@@ -210,7 +208,8 @@ std::string owner_control(const std::string& path, const std::string& command, d
   if (::bind(s.fd, reinterpret_cast<const sockaddr*>(&family), sizeof family) != 0)
     throw std::runtime_error("control " + path + ": bind: " + std::strerror(errno));
   sockaddr_un to{};
-  if (path.size() >= sizeof to.sun_path) throw std::runtime_error("control " + path + ": path too long");
+  if (path.size() >= sizeof to.sun_path)
+    throw std::runtime_error("control " + path + ": path too long");
   to.sun_family = AF_UNIX;
   std::memcpy(to.sun_path, path.c_str(), path.size());
   if (::sendto(s.fd, command.data(), command.size(), 0, reinterpret_cast<const sockaddr*>(&to),
@@ -218,7 +217,8 @@ std::string owner_control(const std::string& path, const std::string& command, d
     throw std::runtime_error("control " + path + ": " + std::strerror(errno));
   pollfd p{s.fd, POLLIN, 0};
   if (::poll(&p, 1, static_cast<int>(timeout * 1000.0)) <= 0)
-    throw std::runtime_error("control " + path + ": no reply within " + std::to_string(timeout) + " s");
+    throw std::runtime_error("control " + path + ": no reply within " + std::to_string(timeout) +
+                             " s");
   char buf[1024];
   const ssize_t n = ::recv(s.fd, buf, sizeof buf, 0);
   if (n < 0) throw std::runtime_error("control " + path + ": " + std::strerror(errno));

@@ -82,7 +82,8 @@ washout::app::Choices choices_from(const py::kwargs& options) {
       } else if (e->components == 3 && name == e->name) {
         const py::sequence v = py::reinterpret_borrow<py::sequence>(value);
         if (v.size() != 3) throw py::value_error(name + ": expected three numbers");
-        for (int i = 0; i < 3; ++i) c.set(e->component(i), number(v[static_cast<std::size_t>(i)], name));
+        for (int i = 0; i < 3; ++i)
+          c.set(e->component(i), number(v[static_cast<std::size_t>(i)], name));
       } else {
         c.set(name, number(value, name));
       }
@@ -134,7 +135,8 @@ py::object replay(const py::array_t<double, py::array::c_style | py::array::forc
         resolution = 0;  // binary times
         return true;
       },
-      h, [](std::size_t line, bool, const std::string& what) {
+      h,
+      [](std::size_t line, bool, const std::string& what) {
         throw py::value_error("samples row " + std::to_string(line - 1) + ": " + what);
       });
   std::vector<washout::replay::Frame> frames;
@@ -149,9 +151,8 @@ py::object replay(const py::array_t<double, py::array::c_style | py::array::forc
   ArraySink sink(static_cast<py::ssize_t>(frames.size()));
   washout::replay::Summary summary;
   try {
-    washout::replay::Session session =
-        washout::replay::Session(washout::replay::MotionSystem::of(laws, algorithm, m), &sink,
-                                 "samples");
+    washout::replay::Session session = washout::replay::Session(
+        washout::replay::MotionSystem::of(laws, algorithm, m), &sink, "samples");
     std::size_t k = 0;
     summary = washout::replay::replay(
         [&](washout::replay::Frame& f) {
@@ -187,7 +188,8 @@ class PyPipeline {
   }
   py::dict step(const std::vector<double>& frame) {
     check(with([&](auto& pipe) { return pipe.step(sample(frame)); }));
-    const washout::Command& c = with([](auto& pipe) -> const washout::Command& { return pipe.command(); });
+    const washout::Command& c =
+        with([](auto& pipe) -> const washout::Command& { return pipe.command(); });
     py::dict d;
     d["position"] = std::vector<double>(c.head.position.data(), c.head.position.data() + 3);
     const washout::Vector3d a = c.head.attitude.vector();
@@ -196,10 +198,18 @@ class PyPipeline {
     d["state"] = std::string(washout::to_string(c.state));
     return d;
   }
-  void freeze() { check(with([](auto& pipe) { return pipe.freeze(); })); }
-  void resume() { check(with([](auto& pipe) { return pipe.resume(); })); }
-  void park() { check(with([](auto& pipe) { return pipe.park(); })); }
-  void idle() { check(with([](auto& pipe) { return pipe.idle(); })); }
+  void freeze() {
+    check(with([](auto& pipe) { return pipe.freeze(); }));
+  }
+  void resume() {
+    check(with([](auto& pipe) { return pipe.resume(); }));
+  }
+  void park() {
+    check(with([](auto& pipe) { return pipe.park(); }));
+  }
+  void idle() {
+    check(with([](auto& pipe) { return pipe.idle(); }));
+  }
   [[nodiscard]] std::string state() {
     return std::string(washout::to_string(with([](auto& pipe) { return pipe.state(); })));
   }
@@ -212,8 +222,8 @@ class PyPipeline {
     if (!m || !c.step()) throw py::value_error("Pipeline: a machine and the step h are required");
     try {
       const std::string algorithm = c.algorithm();
-      return washout::replay::build_pipeline(washout::replay::MotionSystem::of(
-          washout::app::resolve(c, *c.step()), algorithm, m));
+      return washout::replay::build_pipeline(
+          washout::replay::MotionSystem::of(washout::app::resolve(c, *c.step()), algorithm, m));
     } catch (const washout::app::OptionError& e) {
       throw py::value_error(e.what());
     }
@@ -276,7 +286,8 @@ PYBIND11_MODULE(washout, m) {
   m.def("replay", &replay, py::arg("samples"), py::kw_only(), py::arg("summary") = false,
         "Replays an N x 10 array (t, phi, theta, psi, ax, ay, az, p, q, r) as `washout replay` "
         "does with the same options, the keywords of parameters() (preset, machine, h, "
-        "algorithm, T, ...) and preset_file (a preset file under them, as --preset-file); returns {column name: array}, or with summary=True ({column "
+        "algorithm, T, ...) and preset_file (a preset file under them, as --preset-file); returns "
+        "{column name: array}, or with summary=True ({column "
         "name: array}, the summary of `replay --summary` as a dict, the referee's "
         "perceived_error in it).");
   py::class_<PyPipeline>(m, "Pipeline")

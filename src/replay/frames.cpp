@@ -113,7 +113,8 @@ FrameSource::FrameSource(Read read, std::optional<double> step, Fail fail)
   Frame first, second;
   double first_resolution = 0, second_resolution = 0;
   if (!read_(first, first_resolution)) fail_(0, false, "no data rows");
-  if (!read_(second, second_resolution)) fail_(first.line, false, "one data row: give --h to set the step");
+  if (!read_(second, second_resolution))
+    fail_(first.line, false, "one data row: give --h to set the step");
   if (!(second.t > first.t)) fail_(second.line, true, "time does not increase strictly");
   step_ = second.t - first.t;
   clock_ = FrameClock(step_);
@@ -131,8 +132,8 @@ bool FrameSource::read(Frame& f) {
   if (!uniform_check_) {
     if (last_t_ && f.t - *last_t_ > kLongestFilledGap) {
       fail_(f.line, true,
-            "time jumps by " + io::format_double(f.t - *last_t_) + " s after the last row: more than the " +
-                io::format_double(kLongestFilledGap) +
+            "time jumps by " + io::format_double(f.t - *last_t_) +
+                " s after the last row: more than the " + io::format_double(kLongestFilledGap) +
                 " s a replay fills (a pause or reposition: split the file there)");
     }
     if (clock_.next(f.t, resolution) != FrameClock::Verdict::kFirst) fill_ = clock_.steps() - 1;

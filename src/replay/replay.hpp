@@ -187,7 +187,6 @@ class FrameReader {
                                              double* step_out = nullptr,
                                              InputFormat format = InputFormat::kReplay);
 
-
 /// What a replay measures: per axis peaks, errors, correlations, false cues, and S.
 struct Summary {
   std::size_t rows = 0;

@@ -40,30 +40,41 @@ void put3(const Vector3d& v, double* out) {
 
 const ColumnGroup kColumns[] = {
     {Having::kAll, {"t"}, [](const RowValues& r, double* v) { v[0] = r.f.t; }},
-    {Having::kAll, {"x_c", "y_c", "z_c"},
+    {Having::kAll,
+     {"x_c", "y_c", "z_c"},
      [](const RowValues& r, double* v) { put3(r.c.head.position, v); }},
-    {Having::kAll, {"phi_c", "theta_c", "psi_c"},
+    {Having::kAll,
+     {"phi_c", "theta_c", "psi_c"},
      [](const RowValues& r, double* v) { put3(r.c.head.attitude.vector(), v); }},
-    {Having::kAll, {"vx_c", "vy_c", "vz_c"},
+    {Having::kAll,
+     {"vx_c", "vy_c", "vz_c"},
      [](const RowValues& r, double* v) { put3(r.c.velocity, v); }},
-    {Having::kAll, {"beta_cx", "beta_cy", "beta_cz"},
+    {Having::kAll,
+     {"beta_cx", "beta_cy", "beta_cz"},
      [](const RowValues& r, double* v) { put3(r.c.cab_sensed.beta, v); }},
-    {Having::kAll, {"beta_Ax", "beta_Ay", "beta_Az"},
+    {Having::kAll,
+     {"beta_Ax", "beta_Ay", "beta_Az"},
      [](const RowValues& r, double* v) { put3(r.o.aircraft.beta, v); }},
-    {Having::kAll, {"p_c", "q_c", "r_c"},
+    {Having::kAll,
+     {"p_c", "q_c", "r_c"},
      [](const RowValues& r, double* v) { put3(r.c.cab_sensed.omega, v); }},
-    {Having::kAll, {"p_A", "q_A", "r_A"},
+    {Having::kAll,
+     {"p_A", "q_A", "r_A"},
      [](const RowValues& r, double* v) { put3(r.o.aircraft.omega, v); }},
-    {Having::kAll, {"phi_A", "theta_A", "psi_A"},  // λ_A, eq. (2.4)
+    {Having::kAll,
+     {"phi_A", "theta_A", "psi_A"},  // λ_A, eq. (2.4)
      [](const RowValues& r, double* v) {
        put3(gimbal_from_conventional(r.f.sample.attitude).vector(), v);
      }},
     {Having::kAll, {"a_x", "a_y", "a_z"}, [](const RowValues& r, double* v) { put3(r.o.a, v); }},
-    {Having::kAll, {"u_phi", "u_theta", "u_psi"},
+    {Having::kAll,
+     {"u_phi", "u_theta", "u_psi"},
      [](const RowValues& r, double* v) { put3(r.o.u, v); }},
-    {Having::kAll, {"gamma_x", "gamma_y", "gamma_z"},
+    {Having::kAll,
+     {"gamma_x", "gamma_y", "gamma_z"},
      [](const RowValues& r, double* v) { put3(r.o.cab.gamma, v); }},
-    {Having::kAll, {"M_beta", "M_omega", "L", "S_rate", "false_cues_beta", "false_cues_omega"},
+    {Having::kAll,
+     {"M_beta", "M_omega", "L", "S_rate", "false_cues_beta", "false_cues_omega"},
      [](const RowValues& r, double* v) {
        v[0] = r.pi.M_beta ? *r.pi.M_beta : std::nan("");
        v[1] = r.pi.M_omega ? *r.pi.M_omega : std::nan("");
@@ -72,15 +83,20 @@ const ColumnGroup kColumns[] = {
        v[4] = r.false_beta;
        v[5] = r.false_omega;
      }},
-    {Having::kAircraftPosition, {"x_A", "y_A", "z_A"},
+    {Having::kAircraftPosition,
+     {"x_A", "y_A", "z_A"},
      [](const RowValues& r, double* v) { put3(*r.f.position, v); }},
-    {Having::kMachine, {"x_law", "y_law", "z_law"},
+    {Having::kMachine,
+     {"x_law", "y_law", "z_law"},
      [](const RowValues& r, double* v) { put3(r.c.law.position, v); }},
-    {Having::kMachine, {"phi_law", "theta_law", "psi_law"},
+    {Having::kMachine,
+     {"phi_law", "theta_law", "psi_law"},
      [](const RowValues& r, double* v) { put3(r.c.law.attitude.vector(), v); }},
-    {Having::kMachine, {"limited"},
+    {Having::kMachine,
+     {"limited"},
      [](const RowValues& r, double* v) { v[0] = r.c.limited != 0 ? 1 : 0; }},
-    {Having::kHexapod, {"leg_1", "leg_2", "leg_3", "leg_4", "leg_5", "leg_6"},
+    {Having::kHexapod,
+     {"leg_1", "leg_2", "leg_3", "leg_4", "leg_5", "leg_6"},
      [](const RowValues& r, double* v) {
        for (int i = 0; i < 6; ++i) v[i] = r.c.actuators[i];
      }},
@@ -112,7 +128,8 @@ std::size_t row_values(const RowValues& r, const Machine* machine, double* out) 
 std::vector<std::string> column_names(bool with_aircraft_position, const Machine* machine) {
   std::vector<std::string> names;
   for (const ColumnGroup& g : kColumns)
-    if (has(g.having, with_aircraft_position, machine)) names.insert(names.end(), g.names.begin(), g.names.end());
+    if (has(g.having, with_aircraft_position, machine))
+      names.insert(names.end(), g.names.begin(), g.names.end());
   return names;
 }
 
@@ -187,7 +204,8 @@ namespace {
 // The law on the machine, or unlimited without one: build_pipeline's rule, for any law.
 template <class Law>
 Pipeline<Law> pipeline_of(Law law, const std::optional<Machine>& machine) {
-  return machine ? Pipeline<Law>(std::move(law), *machine) : Pipeline<Law>::unlimited(std::move(law));
+  return machine ? Pipeline<Law>(std::move(law), *machine)
+                 : Pipeline<Law>::unlimited(std::move(law));
 }
 
 template <class Law>

@@ -18,11 +18,13 @@ nlohmann::json perceived_json(const PerceivedError& e, const PerceivedError& fix
   json channels = json::object();
   for (std::size_t i = 0; i < 6; ++i) {
     const ChannelError& c = e.channels[i];
-    channels[PerceivedError::kChannels[i]] = {
-        {"rms", c.rms},          {"peak", c.peak},
-        {"rms_raw", c.rms_raw},  {"false_cues", c.rms_false},
-        {"missing_cues", c.rms_missing}, {"scaled_cues", c.rms_scaled},
-        {"false_rows", c.false_rows}};
+    channels[PerceivedError::kChannels[i]] = {{"rms", c.rms},
+                                              {"peak", c.peak},
+                                              {"rms_raw", c.rms_raw},
+                                              {"false_cues", c.rms_false},
+                                              {"missing_cues", c.rms_missing},
+                                              {"scaled_cues", c.rms_scaled},
+                                              {"false_rows", c.false_rows}};
   }
   const ErrorMeasure measure;
   return {{"model", "Telban and Cardullo 2005"},
