@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# The layers of docs/architecture.md, enforced: every `#include "…"` of a file under a
+# The layers of docs/architecture.md, enforced: every `#include "…"` and `#include
+# <washout/…>` of a file under a
 # folder of its table names a header of that folder or of one the folder may include.
 # A header is found by its name among the folders (include/washout's as "washout/NAME").
 # Usage: layers.sh SOURCE_DIR
@@ -51,7 +52,8 @@ for folder in "${folders[@]}"; do
       elif [[ " ${allowed[$folder]} " != *" $o "* ]]; then
         echo "${file#"$src"/}: includes \"$name\" of $o, above its layer (docs/architecture.md)"; fail=1
       fi
-    done < <(sed -n 's/^[[:space:]]*#[[:space:]]*include[[:space:]]*"\([^"]*\)".*/\1/p' "$file")
+    done < <(sed -n -e 's/^[[:space:]]*#[[:space:]]*include[[:space:]]*"\([^"]*\)".*/\1/p' \
+                    -e 's/^[[:space:]]*#[[:space:]]*include[[:space:]]*<\(washout\/[^>]*\)>.*/\1/p' "$file")
   done < <(find "$src/$folder" -maxdepth 1 -type f \( -name '*.hpp' -o -name '*.cpp' -o -name '*.h' \) -print0)
 done
 [ "$fail" = 0 ] && echo "$checked includes in ${#folders[@]} folders follow the layers"

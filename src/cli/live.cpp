@@ -81,14 +81,15 @@ int cmd_live(const washout::live::Options& options, const washout::live::Endpoin
       "duplicate %zu, late %zu, paused %zu, ignored %zu (of the frames: off-step %zu, refused "
       "%zu); steps filled %zu, without a frame %zu; time jumps %zu; frame-rate changes %zu; "
       "off real time %zu; watchdog parks %zu; controls %zu; packets sent %zu, limited at the "
-      "tick %zu, starved %zu; foreign %zu, implausible %zu, labels refused %zu, step refused "
+      "tick %zu, starved %zu, playback skips %zu; foreign %zu, implausible %zu, labels refused "
+      "%zu, step refused "
       "%zu, ahead of the wall clock %zu, controls refused %zu, late writes %zu, event lines "
       "dropped %zu\n",
       n.datagrams, n.frames, n.labels, n.garbage, n.truncated, n.unlabelled, n.duplicate, n.late,
       n.paused, n.ignored, n.off_step, n.refused, n.filled, n.idle_steps, n.jumps, n.rate_changes,
-      n.not_real_time, n.watchdog_parks, n.controls, n.commands, n.limited, n.starved, n.foreign,
-      n.implausible, n.labels_refused, n.bad_step, n.ahead, n.controls_refused, n.late_writes,
-      n.events_dropped);
+      n.not_real_time, n.watchdog_parks, n.controls, n.commands, n.limited, n.starved, n.skipped,
+      n.foreign, n.implausible, n.labels_refused, n.bad_step, n.ahead, n.controls_refused,
+      n.late_writes, n.events_dropped);
   if (log && log->rows() > log->max_rows())
     std::printf("the log stopped at %zu rows (--log-max-rows): %zu not written\n", log->max_rows(),
                 log->rows() - log->max_rows());

@@ -45,7 +45,11 @@ void add_parameter_option(CLI::App& app, app::Choices& choices, const app::Param
 void add_machine_option(CLI::App& app, app::Choices& choices, bool required) {
   const app::ParameterEntry& e = *app::find_parameter("machine");
   add_parameter_option(app, choices, e);
-  if (required) app.get_option(e.option())->required();
+  if (!required) return;
+  // A required machine is a machine: the table's "none" is not offered.
+  app.get_option(e.option())
+      ->required()
+      ->description("the machine: a built-in name (washout machines) or a machine file");
 }
 
 void add_step_option(CLI::App& app, app::Choices& choices) {

@@ -67,7 +67,6 @@ class CsvReader {
   [[nodiscard]] const std::vector<std::string>& names() const { return names_; }
   [[nodiscard]] const std::string& path() const { return path_; }
   [[nodiscard]] std::size_t line() const { return line_no_; }
-  [[nodiscard]] std::size_t header_line() const { return header_line_; }
 
  private:
   bool read_line();

@@ -672,6 +672,7 @@ const PlatformCommand& Bridge::tick(double now) {
     event("machine at its park pose");
   platform_.each_new_latency(now, [this](double l) { latencies_.push_back(l); });
   counts_.starved = platform_.starved();
+  counts_.skipped = platform_.skips();
   if (c.limited != 0) ++counts_.limited;
   if (interrupted_ && c.state == MachineState::kParked && pipeline_state() == MachineState::kParked)
     done_ = true;

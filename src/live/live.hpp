@@ -147,6 +147,7 @@ struct Counts {
   std::size_t watchdog_parks = 0;    ///< parks because the host fell silent
   std::size_t idle_steps = 0;        ///< pipeline steps without a frame (frozen, parking)
   std::size_t starved = 0;           ///< ticks whose playback had caught up (host late)
+  std::size_t skipped = 0;           ///< times the playback skipped a lead over max_lead
   std::size_t commands = 0;          ///< platform packets
   std::size_t limited = 0;           ///< packets the tick's limit stage changed
   std::size_t controls = 0;          ///< control commands taken (engage, park, estop, status)
