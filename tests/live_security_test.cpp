@@ -260,6 +260,24 @@ TEST(LiveSecurity, StaleFramesDoNotFeedTheWatchdog) {
   EXPECT_EQ(r.bridge.counts().watchdog_parks, 1U);
 }
 
+// With the owner's engage (the default), a park of any cause waits for the owner again:
+// a host that falls silent and comes back does not re-engage the machine by itself.
+TEST(LiveSecurity, AfterAParkOnlyTheOwnerEngagesAgain) {
+  Rig r;
+  EXPECT_EQ(r.owner("engage"), "ok engage: on the next frame");
+  r.run(5.0);
+  ASSERT_TRUE(r.moved_since(0));
+  r.run(r.machine.park_time + 1.0, false);  // silent: the watchdog parks
+  ASSERT_EQ(r.bridge.state(), MachineState::kParked);
+  const std::size_t parked_at = r.states.size();
+  r.start = r.now - 0.05 * double(r.sent);  // the host comes back on its own clock
+  r.run(3.0);
+  EXPECT_FALSE(r.moved_since(parked_at)) << "re-engaged without the owner";
+  EXPECT_EQ(r.owner("engage"), "ok engage: on the next frame");
+  r.run(2.0);
+  EXPECT_TRUE(r.moved_since(parked_at));
+}
+
 // A host whose time runs far ahead of the wall clock parks.
 TEST(LiveSecurity, HostFarAheadOfTheWallClockParks) {
   Rig r(auto_options());

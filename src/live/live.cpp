@@ -253,8 +253,11 @@ void Bridge::receive(std::string_view datagram, double now, const Source& from) 
     if (foreign_said_.size() < 16 &&
         std::find(foreign_said_.begin(), foreign_said_.end(), from) == foreign_said_.end()) {
       foreign_said_.push_back(from);
-      event("datagram from " + from.to_string() + " ignored: not the host (" +
-            (host_ ? host_->to_string() : options_.host->to_string()) + ")");
+      const std::string why = !options_.allowed(from)
+                                  ? std::string("not an allowed source (--allow-from)")
+                              : host_ ? "not the host (" + host_->to_string() + ")"
+                                      : "not the host named (" + options_.host->to_string() + ")";
+      event("datagram from " + from.to_string() + " ignored: " + why);
     }
     return;
   }
@@ -521,7 +524,10 @@ void Bridge::pause() {
   }
 }
 
+// Every park, whatever its cause; with --engage command the machine then waits for the
+// owner's engage.
 void Bridge::park(const char* why) {
+  if (options_.engage == Engage::kCommand) armed_ = false;
   if (!session_) return;
   const MachineState st = session_->state();
   if (st == MachineState::kParked || st == MachineState::kParking) return;
