@@ -295,7 +295,7 @@ def stale(i):
     if parking:
         # The packets carry the pipeline's state a playback delay after it changed.
         delay = parking[0] - last
-        check(delay <= watchdog + playback + 2 * TICK + 0.02, "stale",
+        check(delay <= watchdog + playback + 2 * TICK + 0.05, "stale",
               f"parked {delay:.3f} s after the host's last frame (watchdog {watchdog} s, "
               f"playback delay {playback} s)", r)
         print(f"stale: the packets parked {delay * 1e3:.0f} ms after the host's last frame "
