@@ -26,6 +26,7 @@ int cmd_live(const washout::live::Options& options, const washout::live::Endpoin
              const std::vector<std::string>& allow_from,
              const washout::live::PlatformOutput& output, const std::string& send,
              const ParameterOptions& po, const std::string& log_path, std::size_t log_rows) {
+  washout::live::check_endpoints(options, endpoints);
   const std::optional<washout::Machine> machine = po.required_machine("the live bridge drives one");
   const std::string algorithm = po.algorithm();
   // Checked now, at a nominal step, so that a bad option fails before any frame.

@@ -405,6 +405,10 @@ inline constexpr double kMaxPollWait = 0.1;
 void run(Bridge& bridge, const Options& options, const Endpoints& endpoints,
          const PlatformEncoder& encoder, PlatformSink* sink);
 
+/// Throws std::runtime_error, as `run` would, if `listen` or `control` is not HOST:PORT or
+/// is not loopback while options.allow is empty: a front end checks before it says more.
+void check_endpoints(const Options& options, const Endpoints& endpoints);
+
 /// Sends `command` to the owner's socket at `path` (a bridge's Endpoints::owner) from a
 /// socket of its own (Linux's autobind), and returns the reply line, without its newline.
 /// Throws std::runtime_error naming `path` if it cannot be sent or no reply comes within

@@ -50,10 +50,9 @@ struct Socket {
   Socket& operator=(const Socket&) = delete;
 };
 
-// Binds a UDP socket at `endpoint`, refusing a non-loopback address unless sources beyond
-// loopback are named (Options::allow).
-void bind_udp(const Socket& s, const std::string& endpoint, const char* what,
-              const Options& options) {
+// The address of `endpoint`, refused if it is not loopback and no sources beyond loopback
+// are named (Options::allow).
+sockaddr_in checked_udp(const std::string& endpoint, const char* what, const Options& options) {
   const sockaddr_in at = resolve_udp(endpoint, what);
   if (!is_loopback(ntohl(at.sin_addr.s_addr)) && options.allow.empty()) {
     throw std::runtime_error(std::string(what) + " " + endpoint +
@@ -61,6 +60,12 @@ void bind_udp(const Socket& s, const std::string& endpoint, const char* what,
                              "the sources it takes named (--allow-from ADDR[/BITS],...): "
                              "docs/hosts.md, \"Threat model\"");
   }
+  return at;
+}
+
+void bind_udp(const Socket& s, const std::string& endpoint, const char* what,
+              const Options& options) {
+  const sockaddr_in at = checked_udp(endpoint, what, options);
   const int big = 1 << 22;
   (void)::setsockopt(s.fd, SOL_SOCKET, SO_RCVBUF, &big, sizeof big);
   if (::bind(s.fd, reinterpret_cast<const sockaddr*>(&at), sizeof at) != 0)
@@ -101,6 +106,11 @@ Source source_of(const sockaddr_in& a) {
 }
 
 }  // namespace
+
+void check_endpoints(const Options& options, const Endpoints& endpoints) {
+  (void)checked_udp(endpoints.listen, "--listen", options);
+  if (!endpoints.control.empty()) (void)checked_udp(endpoints.control, "--control", options);
+}
 
 void run(Bridge& bridge, const Options& options, const Endpoints& endpoints,
          const PlatformEncoder& encoder, PlatformSink* sink) {
