@@ -131,13 +131,17 @@ add_test(NAME Tools.RecordWaitsForALateSender
 add_executable(platform_check platform_check.cpp)
 target_link_libraries(platform_check PRIVATE washout_machine_file washout::washout)
 washout_add_warnings(platform_check)
-add_test(NAME Live.PlatformStreamInsideTheMachine
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/platform_socket.sh $<TARGET_FILE:washout-cli>
-                 ${PROJECT_SOURCE_DIR}/data ${PROJECT_SOURCE_DIR}/tools $<TARGET_FILE:platform_check>)
-# Every day 6 s of each host, four at a time; the long suite 12 s.
-# Not serial: the limits are checked packet by packet (by SEQ), whatever the load.
-set_tests_properties(Live.PlatformStreamInsideTheMachine PROPERTIES TIMEOUT 300 COST 900
-                     ENVIRONMENT "PLATFORM_SECONDS=6;PLATFORM_JOBS=4")
+# Every day 6 s of each host, four at a time; the long suite 12 s.  Not serial: the limits
+# are checked packet by packet (by SEQ), whatever the load.  Not under the sanitizers (a
+# minute of wall clock there): the socket loop is (Live.LoopbackStreamIsTheOfflineReplay),
+# and the bridge's packets at the tick are in live_test.
+if(NOT CMAKE_BUILD_TYPE STREQUAL "Debug")
+  add_test(NAME Live.PlatformStreamInsideTheMachine
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/platform_socket.sh $<TARGET_FILE:washout-cli>
+                   ${PROJECT_SOURCE_DIR}/data ${PROJECT_SOURCE_DIR}/tools $<TARGET_FILE:platform_check>)
+  set_tests_properties(Live.PlatformStreamInsideTheMachine PROPERTIES TIMEOUT 300 COST 900
+                       ENVIRONMENT "PLATFORM_SECONDS=6;PLATFORM_JOBS=4")
+endif()
 add_test(NAME Live.PlatformStreamInsideTheMachineLong
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/platform_socket.sh $<TARGET_FILE:washout-cli>
                  ${PROJECT_SOURCE_DIR}/data ${PROJECT_SOURCE_DIR}/tools $<TARGET_FILE:platform_check>)
