@@ -7,6 +7,9 @@
 # folder without the tasks is refused.
 # Usage: judge_cli.sh WASHOUT_CLI DATA_DIR OUT_DIR
 set -euo pipefail
+# The tables' degree signs are UTF-8: gawk splits them as characters only in a UTF-8 locale
+# (Debian's libc always has C.UTF-8), whatever the caller's (a bare `env -i` is C).
+export LC_ALL=C.UTF-8
 cli=$1 data=$2 out=$3
 rm -rf "$out" && mkdir -p "$out/data/jsbsim" "$out/data/flightgear" "$out/data/presets"
 for f in tracking landing pullup; do head -n 62 "$data/$f.csv" > "$out/data/$f.csv"; done  # 3 s
