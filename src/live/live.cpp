@@ -36,6 +36,8 @@ Bridge::Bridge(const Options& options, const Machine& machine, SessionFactory fa
       events_(events),
       decoder_(options.format),
       platform_(machine, platform_clock(options)),
+      event_budget_(options.event_rate, 4.0 * options.event_rate),
+      status_budget_(kStatusReplies, kStatusReplies),
       armed_(options.engage == Engage::kAuto) {
   measuring_.reserve(kStepFrames);
   if (options_.watchdog) watchdog_ = *options_.watchdog;
@@ -47,18 +49,10 @@ Bridge::Bridge(const Options& options, const Machine& machine, SessionFactory fa
 // fill the disk.  `always`: the emergency stop's lines, never dropped.
 void Bridge::event(const std::string& line, bool always) {
   if (!events_) return;
-  const double burst = 4.0 * options_.event_rate;
-  if (!event_clock_) {
-    event_clock_ = now_;
-    event_budget_ = burst;
-  }
-  event_budget_ = std::min(burst, event_budget_ + (now_ - *event_clock_) * options_.event_rate);
-  event_clock_ = now_;
-  if (event_budget_ < 1.0 && !always) {
+  if (!event_budget_.take(now_, always)) {
     ++counts_.events_dropped;
     return;
   }
-  event_budget_ -= 1.0;
   *events_ << "washout live: " << line << std::endl;
 }
 
@@ -123,10 +117,7 @@ void Bridge::receive(std::string_view datagram, double now, const Source& from) 
       if (counts_.implausible++ == 0) event("a frame outside the plausibility ranges refused");
       return;
     case Decoded::Kind::kFrame:
-      if (!host_streaming_) {
-        host_streaming_ = true;
-        decoder_.lock_labels();
-      }
+      decoder_.lock_labels();  // the host's stream began: its labels are the ones
       accept(d, now);
       return;
   }
@@ -377,14 +368,10 @@ std::optional<std::string> Bridge::control_datagram(std::string_view datagram, c
   // comparison each, so that the socket drains and no estop behind them is lost.
   const std::string_view word = trimmed(datagram);
   if (word == "status") {
-    status_budget_ =
-        std::min(kStatusReplies, status_budget_ + (now_ - status_clock_) * kStatusReplies);
-    status_clock_ = now_;
-    if (status_budget_ < 1.0) {
+    if (!status_budget_.take(now_)) {
       ++counts_.controls_refused;
       return std::nullopt;
     }
-    status_budget_ -= 1.0;
   }
   return control(word, Authority::kAllowed, from.to_string());
 }

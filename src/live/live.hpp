@@ -351,14 +351,26 @@ class Bridge {
   std::optional<double> last_stepped_;  // wall time of the last frame taken (the watchdog)
   std::optional<double> last_heard_;    // wall time of the host's last datagram (idle)
   std::optional<Source> host_;
-  bool host_streaming_ = false;       // the host's first frame came
   std::vector<Source> foreign_said_;  // foreign sources already named in an event
   std::optional<std::pair<double, double>> ahead_anchor_;  // (wall, host) at the engagement
   bool estop_ = false;                                     // the emergency stop's latch
   double now_ = 0.0;                                       // the wall clock, as last told
-  double event_budget_ = 0.0;                              // event lines that may be written now
-  std::optional<double> event_clock_;                      // wall time the budget was last refilled
-  double status_budget_ = 50.0, status_clock_ = 0.0;       // status replies (control_datagram)
+  // A token bucket: `rate` a second, at most `burst` at once, full at the start.
+  struct Budget {
+    double rate, burst, level;
+    std::optional<double> clock;
+    Budget(double r, double b) : rate(r), burst(b), level(b) {}
+    // Refills to `now`; takes one if there is one (or `force`: the level may go below 0).
+    bool take(double now, bool force = false) {
+      level = std::min(burst, level + (now - clock.value_or(now)) * rate);
+      clock = now;
+      if (level < 1.0 && !force) return false;
+      level -= 1.0;
+      return true;
+    }
+  };
+  Budget event_budget_;   // event lines
+  Budget status_budget_;  // status replies (control_datagram)
   std::optional<double> last_status_;
   double idle_clock_ = 0.0;  // wall time the idle steps have reached
   bool slow_ = false;        // frames several steps apart
