@@ -43,7 +43,7 @@ struct Width {
   static constexpr int kLanes = N;
 };
 using Widths = ::testing::Types<Width<2>, Width<4>, Width<8>>;
-TYPED_TEST_SUITE(Batch, Widths);
+TYPED_TEST_SUITE(Batch, Widths, );  // the empty name generator: the default
 
 // Lane i flies recorded flight i (mod the flights) with preset `presets[i mod size]` at the
 // flight's own step, so the lanes differ in every value and in their lengths; a lane whose

@@ -403,7 +403,8 @@ struct ReplayOutcome {
 /// (BatchStepper) step together, `lanes` at a time (2, 4 or 8; 0: fastest_batch_width(),
 /// 8 where the processor has AVX-512, 4 with AVX2, else 2); each still has its own
 /// pipeline, machine, limit stage and referee.  The rest (the classical, playback, listing
-/// mode), and every job for lanes = 1, run one at a time.  The batches and lone jobs share
+/// mode), and every job for lanes = 1, run one at a time (a sanitizer build: every batch two
+/// lanes wide).  The batches and lone jobs share
 /// `threads` threads (0: one per core).  Every lane's arithmetic is the same whatever the
 /// width, so the results do not depend on the processor.
 [[nodiscard]] std::vector<ReplayOutcome> replay_many(const std::vector<ReplayJob>& jobs,

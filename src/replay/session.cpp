@@ -440,7 +440,14 @@ std::vector<ReplayOutcome> replay_many(const std::vector<ReplayJob>& jobs, unsig
                                        int lanes) {
   if (!(lanes == 0 || lanes == 1 || lanes == 2 || lanes == 4 || lanes == 8))
     throw std::invalid_argument("replay_many: lanes must be 0, 1, 2, 4 or 8");
+#if defined(WASHOUT_SANITIZED)
+  // A sanitizer build steps every batch two lanes wide: each width runs the same code on its
+  // own lanes (batch_test checks the widths against each other on BatchStepper itself), and
+  // each width more would multiply this file's compile time.
+  const int width = lanes == 1 ? 1 : 2;
+#else
   const int width = lanes == 0 ? fastest_batch_width() : lanes;
+#endif
   // Work items: batches of up to `width` quasi-optimum jobs of one batch_key, and lone
   // jobs (the other laws, listing mode, width 1, or parameters that do not validate:
   // their replay throws, alone).
@@ -471,12 +478,16 @@ std::vector<ReplayOutcome> replay_many(const std::vector<ReplayJob>& jobs, unsig
       if (!item.batched) {
         const ReplayJob& job = jobs[item.jobs[0]];
         out[item.jobs[0]].summary = replay(*job.frames, job.system);
-      } else if (width == 8) {
-        replay_batch<8>(jobs, item.jobs, out);
-      } else if (width == 4) {
-        replay_batch<4>(jobs, item.jobs, out);
-      } else {
+      } else if (width == 2) {
         replay_batch<2>(jobs, item.jobs, out);
+      } else {
+#if !defined(WASHOUT_SANITIZED)
+        if (width == 8) {
+          replay_batch<8>(jobs, item.jobs, out);
+        } else {
+          replay_batch<4>(jobs, item.jobs, out);
+        }
+#endif
       }
     } catch (const std::exception& e) {  // a lone job's error
       for (std::size_t j : item.jobs) out[j].error = e.what();
