@@ -7,6 +7,7 @@ option(WASHOUT_BUILD_TESTS "Build the unit tests (needs the tools)" ${PROJECT_IS
 option(WASHOUT_BUILD_EXAMPLES "Build the examples" ${PROJECT_IS_TOP_LEVEL})
 option(WASHOUT_BUILD_LONG_TESTS "Build the long suite's test executables (with the tests)" ON)
 option(WASHOUT_BUILD_OPTIMISER_TESTS "Build the test executables of the optimiser's searches (with the tests)" ON)
+option(WASHOUT_BUILD_VERDICT_TESTS "Build the test executables of verdicts on whole recorded flights (with the tests)" ON)
 option(WASHOUT_BUILD_BENCHMARKS "Build the benchmarks (Google Benchmark)" OFF)
 option(WASHOUT_BUILD_FUZZERS "Build the libFuzzer targets (clang)" OFF)
 option(WASHOUT_BUILD_C_API "Build the C interface washout::washout_c (shared) and washout_c_static (needs the tools' libraries)" ${PROJECT_IS_TOP_LEVEL})

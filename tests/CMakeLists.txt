@@ -3,7 +3,10 @@ include(GoogleTest)
 
 # Labels: "long" (the long preset, once in CI: whole executables or tests defined as long,
 # never picked by name), "optimiser" (runs NLopt's searches: left out of the sanitizer run,
-# where they take tens of minutes). The everyday suite is everything not "long".
+# where they take tens of minutes), "verdict" (a verdict on whole recorded flights, such as
+# better than no motion or inside the machine on every held-out flight: the code they run,
+# the other tests run; not built in the sanitizer build). The everyday suite is everything
+# not "long".
 
 # The programs and Python modules the tests shell out to, found here: a missing one stops
 # the configure, not a test later, and tests/packages_cover_build.sh sees their packages.
@@ -25,12 +28,22 @@ foreach(module ${python_modules})
   endif()
 endforeach()
 
+# A test executable's own file at -O1 in the release build (the libraries it links keep
+# -O3): a check needs the code's arithmetic, which -O1 keeps bit for bit (no fast-math, no
+# FMA on x86-64's baseline), not its last speed, and compiles in less time.
+function(washout_test_options name)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  washout_add_warnings(${name})
+  if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    target_compile_options(${name} PRIVATE $<$<CONFIG:Release>:-O1>)
+  endif()
+endfunction()
+
 # One test executable per public header (tests mirror include/washout/).
 function(washout_add_gtest name)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE washout::washout GTest::gtest_main)
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  washout_add_warnings(${name})
+  washout_test_options(${name})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
@@ -44,11 +57,13 @@ function(washout_add_data_test name library)
   if("optimiser" IN_LIST A_LABELS AND NOT WASHOUT_BUILD_OPTIMISER_TESTS)
     return()  # the sanitizer build: the optimiser's searches are run in release only
   endif()
+  if("verdict" IN_LIST A_LABELS AND NOT WASHOUT_BUILD_VERDICT_TESTS)
+    return()  # the sanitizer build: the verdicts on whole flights are run in release only
+  endif()
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE ${library} GTest::gtest_main)
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE WASHOUT_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
-  washout_add_warnings(${name})
+  washout_test_options(${name})
   if(A_LABELS)
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${A_LABELS}" TIMEOUT 1500)
   elseif(NOT A_NO_DISCOVERY)
@@ -69,14 +84,14 @@ target_compile_definitions(stepper_test PRIVATE EIGEN_RUNTIME_NO_MALLOC)
 add_executable(parameter_table_test parameter_table_test.cpp)
 target_link_libraries(parameter_table_test PRIVATE washout_app GTest::gtest_main)
 target_compile_definitions(parameter_table_test PRIVATE WASHOUT_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
-washout_add_warnings(parameter_table_test)
+washout_test_options(parameter_table_test)
 gtest_discover_tests(parameter_table_test DISCOVERY_TIMEOUT 60)
 
 # The reference aircraft and its trajectory files.
 add_executable(aircraft_test aircraft_test.cpp)
 target_link_libraries(aircraft_test PRIVATE washout_aircraft washout_io GTest::gtest_main)
 target_compile_definitions(aircraft_test PRIVATE WASHOUT_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
-washout_add_warnings(aircraft_test)
+washout_test_options(aircraft_test)
 gtest_discover_tests(aircraft_test DISCOVERY_TIMEOUT 60)
 
 add_test(NAME Trajectories.RegenerateByteForByte
@@ -94,7 +109,7 @@ set_tests_properties(Trajectories.ZeroStepIsRefused PROPERTIES WILL_FAIL TRUE)
 add_executable(replay_test replay_test.cpp)
 target_link_libraries(replay_test PRIVATE washout_replay washout_omct GTest::gtest_main)
 target_compile_definitions(replay_test PRIVATE WASHOUT_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
-washout_add_warnings(replay_test)
+washout_test_options(replay_test)
 gtest_discover_tests(replay_test DISCOVERY_TIMEOUT 60)
 
 # A rotary hexapod the test writes itself, replayed through the CLI: the crank columns are
@@ -372,20 +387,18 @@ washout_cli_test(Compare CMD ${cli} compare --out ${cli_dir}/compare --no-figure
 # The pipeline on the built-in machines, over the recorded flights of data/ (the
 # exhaustive sweep over laws and flights: pipeline_long_test).
 washout_add_data_test(pipeline_test washout_replay)
-# The seat movers on the held-out flights with their recommended presets.
-washout_add_data_test(seat_flights_test washout_replay)
-# GCC 12 flags the allocation counter's replaced global new/delete pair once inlined (at
-# -O1 and above: the release and the sanitizer builds), in every test that includes it.
-foreach(t pipeline_test stepper_test replay_test)
-  target_compile_options(${t} PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-mismatched-new-delete>)
-endforeach()
+# The seat movers on the held-out flights with their recommended presets: better than none.
+washout_add_data_test(seat_flights_test washout_replay LABELS verdict)
+# Every built-in machine on the held-out flights with its recommended preset (the judges'
+# library resolves it, as `washout presets --recommended` does): inside, from and back to park.
+washout_add_data_test(recommended_flights_test washout_optimum LABELS verdict)
 washout_add_data_test(pipeline_long_test washout_replay LABELS long)
 
 # A washout fit for the machine: the stabilised presets (their ε fitted on the tasks) and
 # the classical (on every flight: washout_fit_long_test).
 washout_add_data_test(presets_test washout_replay)
 washout_add_data_test(batch_test washout_replay)
-washout_add_data_test(washout_fit_test washout_replay)
+washout_add_data_test(washout_fit_test washout_replay LABELS verdict)
 washout_add_data_test(washout_fit_long_test washout_replay LABELS long)
 
 # Host conventions, against constructions and the recorded JSBSim logs of data/jsbsim/.
@@ -416,14 +429,14 @@ target_compile_definitions(machine_keys_test PRIVATE WASHOUT_DOCS_DIR="${PROJECT
 # The application layer's parallel-for.
 add_executable(parallel_test parallel_test.cpp)
 target_link_libraries(parallel_test PRIVATE washout_app GTest::gtest_main)
-washout_add_warnings(parallel_test)
+washout_test_options(parallel_test)
 gtest_discover_tests(parallel_test DISCOVERY_TIMEOUT 60)
 
 # The C interface's own tests (the hosts that get the CLI's numbers: examples/c_host).
 if(WASHOUT_BUILD_C_API)
   add_executable(c_api_test c_api_test.cpp)
   target_link_libraries(c_api_test PRIVATE washout::washout_c washout::washout GTest::gtest_main)
-  washout_add_warnings(c_api_test)
+  washout_test_options(c_api_test)
   gtest_discover_tests(c_api_test DISCOVERY_TIMEOUT 60)
 endif()
 

@@ -20,8 +20,8 @@ void* operator new(std::size_t n) {
   if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
   throw std::bad_alloc();
 }
-// GCC (mingw-w64's g++ 12 at -O1) warns that free is called on what operator new returned
-// once it inlines a delete into its new: here both are these, malloc and free.
+// GCC 12 warns that free is called on what operator new returned once it inlines the pair
+// (at -O1 and above; mingw-w64's g++ too): here both are these, malloc and free.
 #if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmismatched-new-delete"

@@ -1,8 +1,8 @@
 #pragma once
 // Checks of a command sequence against a machine's limits, from the poses alone: the
 // actuators are recomputed from each reference-point pose (a hexapod's legs by its
-// inverse kinematics; a rotary hexapod's cranks by the formula written out here), not taken
-// from the limit stage's own record.
+// inverse kinematics; a rotary hexapod's cranks by the formula written out here; a seat
+// mover's lengths by Eigen's rotations), not taken from the limit stage's own record.
 
 #include <gtest/gtest.h>
 
@@ -25,6 +25,15 @@ inline MachineLimits limits_of(const Machine& m) {
       l.hi[i] = a.position;
       l.v_max[i] = a.velocity;
       l.a_max[i] = a.acceleration;
+    } else if (m.kind == MachineKind::kSeatMover) {
+      // Its actuators (slots 0 to count − 1), its yaw axis (slot 5), the rest held at 0.
+      const SeatMover& s = m.seat;
+      const bool yaw = i == 5 && s.yaw, actuator = i < s.count;
+      const double yaw_max = s.yaw_continuous ? SeatMover::kContinuousYaw : s.yaw_max;
+      l.lo[i] = actuator ? s.actuator_min : yaw ? -yaw_max : 0.0;
+      l.hi[i] = actuator ? s.actuator_max : yaw ? yaw_max : 0.0;
+      l.v_max[i] = actuator ? s.actuator_velocity : yaw ? s.yaw_velocity : 0.0;
+      l.a_max[i] = actuator ? s.actuator_acceleration : yaw ? s.yaw_acceleration : 0.0;
     } else if (m.kind == MachineKind::kRotaryHexapod) {
       l.lo[i] = m.rotary.crank_min;
       l.hi[i] = m.rotary.crank_max;
@@ -64,8 +73,24 @@ inline double crank_formula(const RotaryHexapod& x, const Vector3d& P, std::size
   return std::asin(g / std::sqrt(e * e + f * f)) - std::atan2(f, e);
 }
 
+// A seat mover's actuators at reference pose p (slots 0 to count − 1: joint to joint,
+// |r + R_y(θ) R_x(φ) p_i − b_i|, the seat tilting under its yaw axis; slot 5: ψ).
+inline Vector6d seat_actuators(const SeatMover& s, const Pose& p) {
+  const Eigen::Matrix3d R = (Eigen::AngleAxisd(p.attitude.theta, Eigen::Vector3d::UnitY()) *
+                             Eigen::AngleAxisd(p.attitude.phi, Eigen::Vector3d::UnitX()))
+                                .toRotationMatrix();
+  Vector6d A = Vector6d::Zero();
+  for (int i = 0; i < s.count; ++i) {
+    const auto n = static_cast<std::size_t>(i);
+    A[i] = (p.position + R * s.platform[n] - s.base[n]).norm();
+  }
+  if (s.yaw) A[5] = p.attitude.psi;
+  return A;
+}
+
 // The actuators of a reference-point pose, computed afresh (not the stage's own record).
 inline Vector6d actuators_of(const Machine& m, const Pose& p) {
+  if (m.kind == MachineKind::kSeatMover) return seat_actuators(m.seat, p);
   if (m.kind == MachineKind::kRotaryHexapod) {
     Vector6d alpha;
     for (std::size_t i = 0; i < 6; ++i)

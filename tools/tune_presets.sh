@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Regenerates data/presets/tuned-{quasi-optimum,classical}-MACHINE.json for both built-in
-# machines, each the same way: `washout tune` from landing-case2-stable (the classical from
+# machines (and the rotary hexapod's quasi-optimum, at the end), each the same way: `washout tune` from landing-case2-stable (the classical from
 # its defaults, with that row's index weights and heading stage) on the training flights
 # (the report's three tasks, JSBSim's steep turn and turbulence: a manoeuvre and a disturbance,
 # so that the tuning prices a quick tilt against the noise it passes), the held-out flights
@@ -48,3 +48,15 @@ for machine in report-gantry hexapod-generic report-gantry; do
   done
   previous=$machine
 done
+# The rotary hexapod (rotary-hexapod-diy, a home rig of 0.5-ft cranks): the quasi-optimum
+# only, from hexapod-generic's file (a machine of the same freedoms and far more travel, whose
+# file kept the small rig on its stops on most of the FlightGear turn's steps), 1200
+# evaluations, 2 starts: the "fit to a new machine" of issue 40, a short tune from the
+# nearest file (98 s on 2 cores; it stopped on its own criterion after 742).
+if [[ " ${algorithms[*]} " == *" quasi-optimum "* ]]; then
+  out="$data/presets/tuned-quasi-optimum-rotary-hexapod-diy.json"
+  echo "== quasi-optimum on rotary-hexapod-diy -> ${out#"$here/../"}"
+  "$cli" tune "${train[@]}" --hold-out "${hold[@]}" --machine rotary-hexapod-diy \
+    --preset-file "$data/presets/tuned-quasi-optimum-hexapod-generic.json" \
+    --evaluations 1200 --starts 2 -o "$out" 2> /dev/null
+fi

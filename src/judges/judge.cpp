@@ -57,15 +57,18 @@ std::vector<Machine> judged_machines() {
 std::string tuned_preset_file(const std::string& data_dir, app::Algorithm algorithm,
                               const Machine& machine) {
   Machine builtin;
-  // A rotary hexapod has no tuned preset of its own yet: the linear hexapod's.  A seat
-  // mover's file: the built-in seat mover's of its actuators and yaw axis (seat_rig_for).
+  // A machine file's: the built-in machine's of its kind (a seat mover's, of its actuators
+  // and yaw axis: seat_rig_for).  A rotary hexapod has a tuned quasi-optimum of its own
+  // (rotary-hexapod-diy's, tools/tune_presets.sh) and the linear hexapod's classical.
+  const bool rotary = machine.kind == MachineKind::kRotaryHexapod;
   const std::string tuned_for =
       find_builtin_machine(machine.name, builtin) && builtin.kind == machine.kind &&
-              machine.kind != MachineKind::kRotaryHexapod
+              !(rotary && algorithm == app::Algorithm::kClassical)
           ? machine.name
-      : machine.kind == MachineKind::kSeatMover ? seat_rig_for(machine.seat)
-      : machine.kind == MachineKind::kGantry    ? "report-gantry"
-                                                : "hexapod-generic";
+      : machine.kind == MachineKind::kSeatMover              ? seat_rig_for(machine.seat)
+      : machine.kind == MachineKind::kGantry                 ? "report-gantry"
+      : rotary && algorithm == app::Algorithm::kQuasiOptimum ? "rotary-hexapod-diy"
+                                                             : "hexapod-generic";
   return data_dir + "/presets/tuned-" + std::string(app::name(algorithm)) + "-" + tuned_for +
          ".json";
 }

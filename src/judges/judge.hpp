@@ -22,14 +22,16 @@ namespace washout::judge {
 /// tasks in the replay format, each at its step.
 [[nodiscard]] tune::Flight load_flight(const std::string& data_dir, const std::string& name);
 
-/// The tuned preset file of `algorithm` for a machine: data_dir/presets/tuned-ALGORITHM-
-/// MACHINE.json for a built-in machine, and for any other that of the built-in machine of its
-/// kind (report-gantry's for a gantry, hexapod-generic's for a hexapod, linear or rotary).  The
-/// quasi-optimum's is the preset the README recommends.
 /// The built-in machines the judge judges: every one but the rotary hexapod and the seat
 /// movers, which the offline optimum does not model yet (issue 40, item 4).
 [[nodiscard]] std::vector<Machine> judged_machines();
 
+/// The tuned preset file of `algorithm` for a machine: data_dir/presets/tuned-ALGORITHM-
+/// MACHINE.json for a built-in machine, and for any other that of the built-in machine of its
+/// kind (report-gantry's for a gantry, hexapod-generic's for a linear hexapod,
+/// rotary-hexapod-diy's quasi-optimum for a rotary one, the built-in seat mover of its
+/// actuators for a seat).  A rotary hexapod's classical is hexapod-generic's.  The
+/// quasi-optimum's is the preset the README recommends (`washout presets --recommended`).
 [[nodiscard]] std::string tuned_preset_file(const std::string& data_dir, app::Algorithm algorithm,
                                             const Machine& machine);
 

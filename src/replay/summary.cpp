@@ -6,6 +6,7 @@
 #include <fstream>
 #include <functional>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <ostream>
 
 #include "replay.hpp"
@@ -101,31 +102,39 @@ void write_summary_json(std::ostream& os, const Summary& s) {
   j["limited_fraction"] = s.limited_fraction();
   j["perceived_error"] = perceived_json(s.perceived, s.perceived_fixed, s.referee);
   put_normalised(j, s.perceived, s.perceived_fixed, s.optimum_total);
-  if (!s.machine.empty() && s.machine_kind == MachineKind::kHexapod) {
-    j["leg_min"] = s.hexapod.leg_min;
-    j["leg_max"] = s.hexapod.leg_max;
-    j["leg_velocity_max"] = s.hexapod.leg_velocity;
-    j["leg_accel_max"] = s.hexapod.leg_acceleration;
-    j["leg_commanded_min"] = s.leg_min;
-    j["leg_commanded_max"] = s.leg_max;
-  }
-  if (!s.machine.empty() && s.machine_kind == MachineKind::kRotaryHexapod) {
-    j["crank_min"] = s.rotary.crank_min;
-    j["crank_max"] = s.rotary.crank_max;
-    j["crank_velocity_max"] = s.rotary.crank_velocity;
-    j["crank_accel_max"] = s.rotary.crank_acceleration;
-    j["crank_commanded_min"] = s.leg_min;
-    j["crank_commanded_max"] = s.leg_max;
+  // The actuators' limits and the extremes commanded, under the word of the kind's actuator
+  // (a gantry's axes are its peak; a yaw axis alone has no actuator's word).
+  struct Actuators {
+    const char* word;
+    double lo, hi, velocity, acceleration;
+  };
+  const std::optional<Actuators> a = [&]() -> std::optional<Actuators> {
+    if (s.machine.empty()) return std::nullopt;
+    const Hexapod& x = s.hexapod;
+    const RotaryHexapod& r = s.rotary;
+    const SeatMover& m = s.seat;
+    switch (s.machine_kind) {
+      case MachineKind::kHexapod:
+        return Actuators{"leg", x.leg_min, x.leg_max, x.leg_velocity, x.leg_acceleration};
+      case MachineKind::kRotaryHexapod:
+        return Actuators{"crank", r.crank_min, r.crank_max, r.crank_velocity, r.crank_acceleration};
+      case MachineKind::kSeatMover:
+        if (m.count == 0) return std::nullopt;
+        return Actuators{"actuator", m.actuator_min, m.actuator_max, m.actuator_velocity,
+                         m.actuator_acceleration};
+      default: return std::nullopt;
+    }
+  }();
+  if (a) {
+    const std::string w = a->word;
+    j[w + "_min"] = a->lo;
+    j[w + "_max"] = a->hi;
+    j[w + "_velocity_max"] = a->velocity;
+    j[w + "_accel_max"] = a->acceleration;
+    j[w + "_commanded_min"] = s.leg_min;
+    j[w + "_commanded_max"] = s.leg_max;
   }
   if (!s.machine.empty() && s.machine_kind == MachineKind::kSeatMover) {
-    if (s.seat.count > 0) {
-      j["actuator_min"] = s.seat.actuator_min;
-      j["actuator_max"] = s.seat.actuator_max;
-      j["actuator_velocity_max"] = s.seat.actuator_velocity;
-      j["actuator_accel_max"] = s.seat.actuator_acceleration;
-      j["actuator_commanded_min"] = s.leg_min;
-      j["actuator_commanded_max"] = s.leg_max;
-    }
     if (s.dropped) {
       static const char* const axis[] = {"x", "y", "z", "phi", "theta", "psi"};
       json dropped = json::array(), max = json::object(), rms = json::object();
