@@ -312,7 +312,7 @@ add_test(NAME CLI.JudgeScoresAsDefined
 set_tests_properties(CLI.JudgeScoresAsDefined PROPERTIES LABELS "long;optimiser")
 washout_cli_test(ReplayOnHexapodSummary CMD ${cli} replay ${data}/jsbsim/steep-turn.jsbsim.csv --format jsbsim
                  -o ${cli_dir}/hexapod.csv --preset landing-case1-T10 --machine hexapod-generic --summary ${cli_dir}/hexapod.json
-                 REGEX "15122 rows"
+                 REGEX "14762 rows"
                  CONTAINS_FILE ${cli_dir}/hexapod.json CONTAINS_REGEX "\"leg_accel_max\": 20.0,.*\"limited_fraction\": 0[.][0-9]+")
 washout_cli_test(ReplayMachineFile CMD ${cli} replay ${data}/pullup.csv -o ${cli_dir}/file.csv --preset pullup-case1-T10
                  --machine ${data}/machines/hexapod-generic.json REGEX "machine hexapod-generic"
@@ -320,7 +320,7 @@ washout_cli_test(ReplayMachineFile CMD ${cli} replay ${data}/pullup.csv -o ${cli
 washout_cli_test(UnknownMachine EXPECT_FAIL CMD ${cli} replay ${data}/landing.csv -o ${cli_dir}/no.csv --preset landing-case1-T10
                  --machine crane REGEX "'crane' is neither a built-in machine" ABSENT ${cli_dir}/no.csv)
 washout_cli_test(ConvertJsbsim CMD ${cli} convert ${data}/jsbsim/stall.jsbsim.csv -o ${cli_dir}/stall.csv
-                 REGEX "12002 rows" CONTAINS_FILE ${cli_dir}/stall.csv CONTAINS_REGEX "\nt,phi,theta,psi,ax,ay,az,p,q,r\n")
+                 REGEX "11642 rows" CONTAINS_FILE ${cli_dir}/stall.csv CONTAINS_REGEX "\nt,phi,theta,psi,ax,ay,az,p,q,r\n")
 # data/jsbsim/ keeps JSBSim's logs alone: each, converted, replays byte for byte as the log.
 add_test(NAME CLI.ConvertedLogReplaysAsTheLog
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/converted_log_cli.sh ${cli} ${data} ${cli_dir}/converted)
@@ -329,12 +329,12 @@ washout_cli_test(ReportOnMachine CMD ${cli} report --only landing-case1-T10 --ou
 
 washout_cli_test(HeadingWashout CMD ${cli} replay ${data}/jsbsim/holding.jsbsim.csv --format jsbsim -o ${cli_dir}/hold.csv
                  --preset landing-case1-T10 --heading washout --yaw-washout 0.032Hz --attitude-return 4
-                 --machine report-gantry REGEX "79202 rows")
+                 --machine report-gantry REGEX "78842 rows")
 # A stabilised preset on a real flight: listed, and the limit stage never acts.
 washout_cli_test(StablePresetsListed CMD ${cli} presets REGEX "pullup-case2-stable +3-29")
 washout_cli_test(StablePresetOnRealTurn CMD ${cli} replay ${data}/jsbsim/steep-turn.jsbsim.csv
                  --format jsbsim --preset tracking-case2-stable --machine report-gantry -o ${cli_dir}/stable.csv
-                 REGEX "the limit stage acted on 0 of 15122 rows")
+                 REGEX "the limit stage acted on 0 of 14762 rows")
 washout_cli_test(ClassicalNeedsNoQuasiOptimumParameter CMD ${cli} replay ${data}/landing.csv -o ${cli_dir}/cl.csv
                  --algorithm classical --heading washout --machine hexapod-generic REGEX "false cues")
 washout_cli_test(YawWashoutUnit EXPECT_FAIL CMD ${cli} replay ${data}/landing.csv -o ${cli_dir}/no.csv --preset landing-case1-T10

@@ -28,7 +28,8 @@ p=$port q=$((port + 1)) r=$((port + 2))
 flight="$data/tracking.csv"
 export_lua="$data/dcs/Export.lua"
 args=(--machine report-gantry --preset landing-case1-stable --h 0.05)
-"$cli" replay "$flight" "${args[@]}" -o "$dir/flight.csv" > /dev/null
+flown_after_startup "$flight" "$dir/flown.csv"
+"$cli" replay "$dir/flown.csv" "${args[@]}" -o "$dir/flight.csv" > /dev/null
 
 # 1. The recording, then the bridge.
 python3 "$tools/udp/record.py" "127.0.0.1:$r" "$dir/dcs.rec" --idle 1 --ready "$dir/rec.ready" 2> /dev/null &

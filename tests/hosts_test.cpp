@@ -83,6 +83,21 @@ TEST(Hosts, AnglesAndUnits) {
   EXPECT_NEAR(hosts::kStandardGravity, 32.17404855, 1e-8);
 }
 
+// A host's step from its printed times: the whole rate within the printing, else the
+// interval at the printing's resolution (the intervals written out by hand).
+TEST(Hosts, StepOfPrintedTimes) {
+  EXPECT_EQ(hosts::step_of(0.008333333333 - 0, 1e-12), 1.0 / 120);  // JSBSim at t = 0
+  EXPECT_EQ(hosts::step_of(3.008333333 - 3, 1e-9), 1.0 / 120);      // after its start-up
+  EXPECT_EQ(hosts::step_of(100.0083 - 100, 1e-4), 1.0 / 120);       // 7 digits on a socket
+  EXPECT_EQ(hosts::step_of(0.0075, 1e-4), 1.0 / 133);  // 1/133 = 0.0075188: within the print
+  EXPECT_EQ(hosts::step_of(0.0075, 1e-6), 0.0075);     // no whole rate within 1e-6
+  EXPECT_NEAR(hosts::step_of(0.0075004, 1e-6), 0.0075, 1e-15);     // rounded to the print
+  EXPECT_EQ(hosts::step_of(3.008333333 - 3, 0), 3.008333333 - 3);  // exact times: as given
+  // The law's step (app::motion_system): within hosts::kRateResolution of 1/120 is 1/120.
+  EXPECT_EQ(hosts::step_of(3.008333333 - 3, hosts::kRateResolution * 0.008333333), 1.0 / 120);
+  EXPECT_EQ(hosts::step_of(0.00834, hosts::kRateResolution * 0.00834), 0.00834);
+}
+
 // Euler angles (yaw-pitch-roll) of a body-to-inertial rotation, by Eigen.
 Vector3d euler_of(const Matrix3d& R) {
   const Vector3d zyx = R.eulerAngles(2, 1, 0);  // ψ, θ, φ
@@ -242,11 +257,13 @@ TEST(HostsJsbsimLog, AccelerationIntegratesToTheHostsVelocity) {
   const auto frames = replay::load_frames(flight("steep-turn.jsbsim.csv"), std::nullopt, &h,
                                           replay::InputFormat::kJsbsim);
   io::CsvReader csv(flight("steep-turn.jsbsim.csv"));
-  const std::size_t cn = csv.column("/fdm/jsbsim/velocities/v-north-fps"),
+  const std::size_t ct = csv.column("Time"), cn = csv.column("/fdm/jsbsim/velocities/v-north-fps"),
                     ce = csv.column("/fdm/jsbsim/velocities/v-east-fps"),
                     cd = csv.column("/fdm/jsbsim/velocities/v-down-fps");
-  std::vector<Vector3d> v;
-  while (csv.next()) v.emplace_back(csv.number(cn), csv.number(ce), csv.number(cd));
+  std::vector<Vector3d> v;  // the frames read: after the host's start-up
+  while (csv.next())
+    if (!hosts::in_startup(csv.number(ct)))
+      v.emplace_back(csv.number(cn), csv.number(ce), csv.number(cd));
   ASSERT_EQ(v.size(), frames.size());
   const std::size_t window = static_cast<std::size_t>(std::lround(10.0 / h));
   double worst = 0, largest_change = 0;

@@ -145,8 +145,8 @@ TEST(JudgeReport, TunedFilesTieInsideTheTunersSpread) {
   }
   const std::string path = ::testing::TempDir() + "/tuned.json";
   std::ofstream(path) << R"({"algorithm": "classical", "preset": "landing-case2-stable",
-    "parameters": {}, "tuned": {"starts": [0.9, 0.95, 0.85, 0.9]}})";
-  EXPECT_NEAR(start_spread(path), 0.1, 1e-12);
+    "parameters": {}, "tuned": {"starts": [0.9, 12.7, 0.85, 0.9]}})";
+  EXPECT_NEAR(start_spread(path), 0.05, 1e-12);  // the next best's margin; not 12.7's
 }
 
 TEST(JudgeReport, SummaryRefusesAVerdictWithoutAScorePerColumn) {

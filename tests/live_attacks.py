@@ -49,7 +49,7 @@ def read_stream():
                 continue
             if line.startswith(b"<LABELS>"):
                 labels = line
-            else:
+            elif float(line.split(b",")[0]) >= 3:  # after the host's start-up (hosts.hpp)
                 frames.append(line)
     return labels, frames[::6]  # 120 Hz recorded: a 20-Hz host
 

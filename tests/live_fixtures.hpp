@@ -21,6 +21,20 @@ inline std::vector<std::string> datagrams() {
   return lines;
 }
 
+/// Whether a frame datagram of the stream is flown: after the host's start-up
+/// (hosts::in_startup; the labels are not a frame).
+inline bool flown(const std::string& datagram) {
+  return datagram[0] != '<' &&
+         !hosts::in_startup(std::stod(datagram.substr(0, datagram.find(','))));
+}
+
+/// The frames of `lines` flown.
+inline std::size_t flown_frames(const std::vector<std::string>& lines) {
+  std::size_t n = 0;
+  for (const std::string& l : lines) n += flown(l) ? 1 : 0;
+  return n;
+}
+
 /// The host's source (the bridge pins the first that streams).
 inline const live::Source kHost{0x7f000001U, 5600};
 

@@ -10,6 +10,12 @@ wait_for() {  # wait_for SECONDS TEST...: poll until the test holds
   done
 }
 
+flown_after_startup() {  # flown_after_startup IN OUT: a flight file's rows from t = 3 s on
+  # (hosts::kHostStartup): what the bridge flies of a host that streams the flight from
+  # host time 0, as a replay of the host's recording does (the host's start-up is not flown).
+  awk -F, '/^#/ || !header { print; if (!/^#/) header = 1; next } $1 >= 3 { print }' "$1" > "$2"
+}
+
 start_capture() {  # start_capture NAME PORT: the platform's packets into $dir/NAME.cap; pid in $capture
   python3 "$tools/udp/record.py" "127.0.0.1:$2" "$dir/$1.cap" --arrival --idle 1.5 \
     --ready "$dir/$1.ready" 2> /dev/null &

@@ -43,7 +43,9 @@ wait "$pid"
 cat "$dir/fuzzed.out"
 cmp "$dir/fuzzed.csv" "$dir/offline.csv" || { echo "live log differs from the offline replay"; exit 1; }
 fuzz=$(awk '{ print $3 }' "$dir/fuzz.txt")
-grep -q "frames 15122, labels 1, garbage 0, truncated $fuzz," "$dir/fuzzed.out" ||
+# 15122 frames: the first 360 (3 s at 120 Hz) the host's start-up, not flown (hosts.hpp).
+grep -q "frames 14762, labels 1, garbage 0, truncated $fuzz," "$dir/fuzzed.out" &&
+  grep -q "start-up 360, " "$dir/fuzzed.out" ||
   { echo "counts wrong: $fuzz fuzz datagrams sent"; exit 1; }
 echo "1, 2: log equal to the offline replay; $fuzz random datagrams counted as truncated"
 

@@ -183,7 +183,7 @@ TEST(LiveSecurity, NamedHostIsTheOnlyOne) {
 // columns, and `<LABELS>,Time` parks nothing.
 TEST(LiveSecurity, LabelsAfterTheStreamAreRefused) {
   Rig r(auto_options());
-  r.run(4.0);
+  r.run(7.0);  // past the settle and the engage fade: running
   ASSERT_TRUE(r.moved_since(0));
   r.bridge.receive("<LABELS>,Time\n", r.now, kHost);
   const std::size_t from = r.states.size();
@@ -197,7 +197,7 @@ TEST(LiveSecurity, LabelsAfterTheStreamAreRefused) {
 // Values no flight gives are refused and counted; the machine runs on as before.
 TEST(LiveSecurity, ImplausibleFramesAreRefused) {
   Rig r(auto_options());
-  r.run(4.0);
+  r.run(7.0);  // running
   // The recorded labels: Time, vc-kts, a-pilot-x, a-pilot-y, a-pilot-z, phi, theta, psi, p,
   // q, r, gravity, h-agl.
   const double t = 0.05 * double(r.sent) + 100.0;
@@ -242,7 +242,7 @@ TEST(LiveSecurity, StepOutsideItsRangeIsRefused) {
 // parks, as a silent one does, within the watchdog and a tick.
 TEST(LiveSecurity, StaleFramesDoNotFeedTheWatchdog) {
   Rig r(auto_options());
-  r.run(5.0);
+  r.run(7.0);  // past the settle and the engage fade
   ASSERT_EQ(r.states.back(), MachineState::kRunning);
   const double silent_from = r.now;
   double parked_at = -1;
@@ -280,7 +280,7 @@ TEST(LiveSecurity, AfterAParkOnlyTheOwnerEngagesAgain) {
 // A host whose time runs far ahead of the wall clock parks.
 TEST(LiveSecurity, HostFarAheadOfTheWallClockParks) {
   Rig r(auto_options());
-  r.run(3.0);
+  r.run(4.0);  // engaged after the host's start-up
   ASSERT_TRUE(r.moved_since(0));
   // Ten frames a tick: 10x real time.
   r.run(

@@ -86,7 +86,9 @@ TEST(Live, LoggedRowsAreTheOfflineReplays) {
     f.send(d);
     f.frame_time();
   }
-  EXPECT_EQ(f.bridge.counts().frames, 15122U);
+  EXPECT_EQ(f.bridge.counts().frames, test::flown_frames(datagrams()));
+  EXPECT_EQ(f.bridge.counts().startup, 15122U - f.bridge.counts().frames);  // 3 s at 120 Hz
+  EXPECT_EQ(f.bridge.counts().startup, 360U);
   EXPECT_EQ(f.bridge.counts().labels, 1U);
   EXPECT_TRUE(f.log.str() == offline_rows(m)) << "the log differs from the offline replay";
 }
@@ -99,7 +101,7 @@ TEST(Live, FuzzedStreamStaysUpWithItsCountsRight) {
   std::mt19937 rng(12345);
   std::uniform_int_distribution<int> kind(0, 9), byte(0, 255);
   const std::vector<std::string> lines = datagrams();
-  std::size_t bad = 0, repeats = 0, stale = 0;
+  std::size_t bad = 0, repeats = 0, stale = 0, repeats_flown = 0, stale_flown = 0;
   for (std::size_t i = 0; i < lines.size(); ++i) {
     if (i > 20) {
       switch (kind(rng)) {
@@ -123,13 +125,15 @@ TEST(Live, FuzzedStreamStaysUpWithItsCountsRight) {
           ++bad;
           break;
         }
-        case 3:  // the last frame again (one repeat: no pause)
+        case 3:  // the last frame again (one repeat: no pause; in the start-up, not flown)
           f.send(lines[i - 1]);
           ++repeats;
+          repeats_flown += test::flown(lines[i - 1]) ? 1 : 0;
           break;
-        case 4:  // a frame from 10 frames ago
+        case 4:  // a frame from 10 frames ago (in the start-up, not flown)
           f.send(lines[i - 10]);
           ++stale;
+          stale_flown += test::flown(lines[i - 1]) ? 1 : 0;
           break;
         default: break;
       }
@@ -138,12 +142,13 @@ TEST(Live, FuzzedStreamStaysUpWithItsCountsRight) {
     f.frame_time();
   }
   const live::Counts& n = f.bridge.counts();
-  EXPECT_EQ(n.frames, 15122U);
+  EXPECT_EQ(n.frames, test::flown_frames(lines));
   EXPECT_EQ(n.garbage + n.truncated, bad);
   EXPECT_GT(n.garbage, 0U);
   EXPECT_GT(n.truncated, 0U);
-  EXPECT_EQ(n.duplicate, repeats);
-  EXPECT_EQ(n.late, stale);
+  EXPECT_EQ(n.duplicate, repeats_flown);
+  EXPECT_EQ(n.late, stale_flown);
+  EXPECT_EQ(n.startup, 360 + (repeats - repeats_flown) + (stale - stale_flown));
   EXPECT_EQ(n.filled + n.jumps + n.off_step + n.refused + n.ignored + n.watchdog_parks, 0U);
   EXPECT_EQ(n.datagrams, lines.size() + bad + repeats + stale);
   EXPECT_TRUE(f.log.str() == offline_rows(m)) << "the log differs from the offline replay";
@@ -207,16 +212,18 @@ TEST_P(LiveOnMachine, FlightgearFlightIsTheOfflineReplay) {
   o.watchdog = 1.5;  // FlightGear's first frames are up to 1 s apart
   Feed f(m, o);
   std::ifstream in(file, std::ios::binary);
-  std::size_t frames = 0, gaps = 0;  // gaps: the steps between frames, filled
-  double last_t = 0;
+  std::size_t frames = 0, gaps = 0;  // flown; gaps: the steps between them, filled
+  double last_t = 0, last_flown = 0;
   for (std::string l; std::getline(in, l);) {
     if (l[0] == '#') continue;
     const double t = std::stod(l.substr(0, l.find(',')));
-    if (frames > 0) gaps += static_cast<std::size_t>(std::lround((t - last_t) / *o.h)) - 1;
     f.now += t - last_t;  // in real time
     last_t = t;
     f.bridge.receive(l + "\n", f.now, kHost);
     (void)f.bridge.tick(f.now);
+    if (hosts::in_startup(t)) continue;  // the host's start-up: not flown
+    if (frames > 0) gaps += static_cast<std::size_t>(std::lround((t - last_flown) / *o.h)) - 1;
+    last_flown = t;
     ++frames;
   }
   EXPECT_EQ(f.bridge.counts().frames, frames);
@@ -300,7 +307,7 @@ TEST(Live, FrameRateChangeIsReportedAndFilled) {
   }
   EXPECT_EQ(b.counts().rate_changes, 2U);
   EXPECT_EQ(b.counts().filled, 1000U) << b.counts().off_step << " off-step";
-  EXPECT_EQ(b.counts().frames, 15122U - 1000U);
+  EXPECT_EQ(b.counts().frames, test::flown_frames(lines) - 1000U);
   EXPECT_NE(events.str().find("frame rate changed: about 60"), std::string::npos) << events.str();
 }
 

@@ -137,7 +137,7 @@ with tempfile.TemporaryDirectory() as tmp:
     with open(os.path.join(data, "machines", "report-gantry.json")) as f:
         gantry = json.load(f)
     capture, rows = run_bridge(tmp, "motion4sim-gantry", "report-gantry",
-                               ["--platform-format", "motion4sim", "--baud", "250000"], 1200)
+                               ["--platform-format", "motion4sim", "--baud", "250000"], 1800)
     top = (1 << 24) - 1
 
     def m4s(p):

@@ -94,8 +94,10 @@ INSTANTIATE_TEST_SUITE_P(
     });
 
 // Every knob `washout tune` varies moves E: set to either end of its range, the mean E over the
-// flights its tuned file was tuned on differs from the file's, for both laws (a knob the law
-// never reads, as yaw_washout once was for the classical, fails here).
+// flights its tuned file was tuned on differs from the file's, for both laws, at the file's
+// point or at the tuner's start (the file's preset; a bound such as tilt_gain_fraction's acts
+// only where the law's gain reaches it).  A knob the law never reads, as yaw_washout once was
+// for the classical, fails at both.
 TEST(TuneKnobs, EveryKnobReachesTheLawItTunes) {
   const Machine m = report_gantry();
   for (const app::Algorithm a : {app::Algorithm::kQuasiOptimum, app::Algorithm::kClassical}) {
@@ -105,20 +107,36 @@ TEST(TuneKnobs, EveryKnobReachesTheLawItTunes) {
     std::vector<tune::Flight> flights;
     for (const auto& name : file.at("tuned").at("flights"))
       flights.push_back(flight_named(name.get<std::string>()));
-    const app::Laws base = app::resolve(app::expanded(file_choice(path)), flights[0].h);
-    const double E0 = tune::mean_error(a, base, flights, m, 0);
-    for (const tune::Knob& k : tune::knobs(a, base)) {
-      const double v = app::value(base, k.name);
+    app::Choices start;
+    start.set_algorithm(a);
+    if (file.contains("preset")) start.set_preset(file.at("preset").get<std::string>());
+    const app::Laws tuned = app::resolve(app::expanded(file_choice(path)), flights[0].h);
+    const app::Laws points[] = {tuned, app::resolve(start, flights[0].h)};
+    for (const tune::Knob& k : tune::knobs(a, tuned)) {
       bool moved = false;
-      for (const double end : {k.lo, k.hi}) {
-        if (end == v) continue;
-        app::Laws laws = base;
-        app::set_value(laws, k.name, end);
-        moved = moved || tune::mean_error(a, laws, flights, m, 0) != E0;
+      for (const app::Laws& base : points) {
+        const double E0 = tune::mean_error(a, base, flights, m, 0);
+        for (const double end : {k.lo, k.hi}) {
+          if (end == app::value(base, k.name)) continue;
+          app::Laws laws = base;
+          app::set_value(laws, k.name, end);
+          moved = moved || tune::mean_error(a, laws, flights, m, 0) != E0;
+        }
+        if (moved) break;
       }
       EXPECT_TRUE(moved) << app::name(a) << ": the knob " << k.name << " does not move E";
     }
   }
+}
+
+// The law's step is the host's whole rate however the host's step was computed: a C host's
+// dt of 3.008333333 − 3 (a converted log's times) and the CLI's 1/120 make one law.
+TEST(OneSystem, TheLawStepIsTheHostsWholeRate) {
+  const app::Choices c =
+      file_choice(judge::tuned_preset_file(kData, app::Algorithm::kQuasiOptimum, report_gantry()));
+  EXPECT_EQ(app::motion_system(c, 3.008333333 - 3, report_gantry()).h(), 1.0 / 120);
+  EXPECT_EQ(app::motion_system(c, 1.0 / 120, report_gantry()).h(), 1.0 / 120);
+  EXPECT_EQ(app::motion_system(c, 0.0075, report_gantry()).h(), 0.0075);
 }
 
 // The summary names the referee that scored it, and its measure: under another referee

@@ -131,7 +131,8 @@ TEST(Optimum, RefusesWhatItCannotSolve) {
 }
 
 // The long sweep's sibling (optimum_long_test.cpp: the whole of every flight): the same
-// on the first 5 s of every flight of data/, on either machine, from neutral.
+// on the first 9 s of every flight of data/ (3 s after the engage window), on either
+// machine, from neutral.
 TEST(Optimum, NoWashoutBeatsItOnTheFirstSecondsOfEveryFlight) {
   const std::vector<std::string> files = judge::flights(WASHOUT_DATA_DIR);
   ASSERT_EQ(files.size(), 9u);  // three tasks, five JSBSim flights, one FlightGear flight
@@ -142,7 +143,7 @@ TEST(Optimum, NoWashoutBeatsItOnTheFirstSecondsOfEveryFlight) {
   std::vector<Case> cases;
   for (const std::string& file : files) {
     tune::Flight f = judge::load_flight(WASHOUT_DATA_DIR, file);
-    f.frames.resize(std::min(f.frames.size(), static_cast<std::size_t>(std::lround(5.0 / f.h))));
+    f.frames.resize(std::min(f.frames.size(), static_cast<std::size_t>(std::lround(9.0 / f.h))));
     for (const Machine& m : {report_gantry(), hexapod_generic()}) cases.push_back({f, m});
   }
   std::vector<judge::Verdict> verdicts(cases.size());
@@ -152,7 +153,13 @@ TEST(Optimum, NoWashoutBeatsItOnTheFirstSecondsOfEveryFlight) {
   for (const judge::Verdict& v : verdicts) {
     EXPECT_LE(v.optimum.violation, 0.0) << v.flight << " on " << v.machine;
     EXPECT_EQ(v.optimum_limited_rows, 0u) << v.flight << " on " << v.machine;
-    EXPECT_LT(v.E_opt, v.E_fixed) << v.flight << " on " << v.machine;
+    // Better than a still cab where it feels anything (JSBSim's level flights from 6 to 9 s
+    // are below every threshold: both 0).
+    if (v.E_fixed > 0) {
+      EXPECT_LT(v.E_opt, v.E_fixed) << v.flight << " on " << v.machine;
+    } else {
+      EXPECT_EQ(v.E_opt, 0.0) << v.flight << " on " << v.machine;
+    }
     // Scouted from neutral and from every contestant's poses sent.
     EXPECT_EQ(v.optimum.scouted.size(), v.scores.size() + 1) << v.flight << " on " << v.machine;
     // Where a washout is perfect (E = 0), the optimiser stops within its tolerance of 0.

@@ -74,7 +74,8 @@ run() {  # run NAME MACHINE RATE SCENARIO: writes $dir/NAME.result
   # The sender first, ready to go once the bridge's first packet is in the capture (the
   # bridge is bound and ticking): its idle timeout runs from its start.
   python3 "$tools/udp/adversary.py" "$stream" "127.0.0.1:$p" --scenario "$scenario" \
-    --host-rate 20 --seconds "$seconds" --log "$dir/$name.sent" --wait-for "$dir/$name.cap" \
+    --host-rate 20 --from-time 3 --seconds "$seconds" --log "$dir/$name.sent" \
+    --wait-for "$dir/$name.cap" \
     > "$dir/$name.adversary" 2>&1 &
   sender=$!
   sleep 1

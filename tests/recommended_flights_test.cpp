@@ -38,8 +38,8 @@ const Flight kHeldOut[] = {
 
 // Where a built-in rig is short of 5 %, the share it is held to (docs/machine.md).
 double limited_allowed(const Machine& m, const std::string& file) {
-  // The 3-actuator seat on the stall: 25.75 % measured ("Seat movers").
-  if (m.name == "seat-3dof-diy" && file.find("stall") != std::string::npos) return 0.30;
+  // The 3-actuator seat on the stall: 8.35 % measured ("Seat movers").
+  if (m.name == "seat-3dof-diy" && file.find("stall") != std::string::npos) return 0.10;
   return 0.05;
 }
 

@@ -114,12 +114,12 @@ TEST(Referee, TheEngageWindowLeavesOutItsSamplesOnly) {
   EXPECT_EQ(e.window, window);
   ASSERT_GT(sum, 0);
   EXPECT_NEAR(e.total, std::sqrt(sum / static_cast<double>(counted)), 1e-12 * e.total);
-  // The one definition: the machine's engage fade or the host's start-up, the longer.
+  // The one definition: the machine's engage fade (a host's start-up is not flown).
   Machine slow = report_gantry();
   slow.engage_time = 5.0;
   EXPECT_EQ(engage_window(slow), 5.0);
   slow.engage_time = 1.0;
-  EXPECT_EQ(engage_window(slow), kHostStartup);
+  EXPECT_EQ(engage_window(slow), 1.0);
 }
 
 // Against a still cab, the raw perceived error of a flight is linear in the flight.
@@ -192,6 +192,33 @@ TEST(ErrorMeasure, TheScaleCountsJustNoticeableDifferences) {
       EXPECT_DOUBLE_EQ(jnd_scale(x, theta, W).dn_dx, 1 / (theta + W * x));
     }
   }
+}
+
+// The dead zone the optimum's objective skips (jnd_dead_zone) is cue_error's own: every cab
+// cue inside costs exactly nothing, and one a relative 1e-6 of the interval beyond either
+// edge costs something (a cab cue of either sign, aircraft cues felt and not, W = 0 too).
+TEST(ErrorMeasure, TheDeadZoneIsWhereTheCueCostsNothing) {
+  const double theta = 0.05;
+  ErrorMeasure constant;
+  constant.weber = 0;
+  for (const ErrorMeasure& m : {ErrorMeasure{}, constant}) {
+    for (double a : {0.0, 0.02, -0.049, 0.05, 0.051, -0.3, 2.0, -40.0}) {
+      const double n_a = jnd_scale(a, theta, m.weber).n;
+      const DeadZone z = jnd_dead_zone(a, n_a, theta, m);
+      ASSERT_LT(z.lo, z.hi) << a;
+      for (int i = 0; i <= 1000; ++i) {
+        const double c = z.lo + (z.hi - z.lo) * i / 1000.0;
+        EXPECT_EQ(cue_error(c, a, n_a, theta, m).e, 0.0) << a << " " << c;
+      }
+      const double beyond = 1e-6 * (z.hi - z.lo);
+      EXPECT_GT(cue_error(z.lo - beyond, a, n_a, theta, m).e, 0.0) << a;
+      EXPECT_GT(cue_error(z.hi + beyond, a, n_a, theta, m).e, 0.0) << a;
+    }
+  }
+  ErrorMeasure legacy;
+  legacy.form = ErrorMeasure::Form::kThresholdUnits;
+  const DeadZone none = jnd_dead_zone(0.0, 0.0, theta, legacy);
+  EXPECT_GT(none.lo, none.hi);  // the earlier form: nothing skipped
 }
 
 // Issue 38's criterion, in closed form: against a still aircraft, a cab cue of n

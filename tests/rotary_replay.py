@@ -129,7 +129,7 @@ def check(cli, flight, out_dir, rig_file, preset_kind):
                    stdout=subprocess.DEVNULL)
     with open(out) as fh:
         rows = [{k: float(v) for k, v in r.items()} for r in csv.DictReader(l for l in fh if not l.startswith("#"))]
-    h = rows[1]["t"] - rows[0]["t"]
+    h = (rows[-1]["t"] - rows[0]["t"]) / (len(rows) - 1)  # the step, past the times' printing
     head = [x * M for x in RIG["head_offset"]]
     lo, hi = RIG["crank_min"] * DEG, RIG["crank_max"] * DEG
     v_max, a_max = RIG["crank_velocity"] * DEG, RIG["crank_acceleration"] * DEG

@@ -37,12 +37,9 @@ TEST_P(SeatOnFlights, BetterThanNoMotionOnTwoAndThreeActuators) {
     c.set_text("preset_file", recommended(m));
     const replay::Summary sum = replay::replay(frames, app::motion_system(c, h, m));
     const double ratio = sum.perceived.total / sum.perceived_fixed.total;
-    // Issue 40 asks < 1 on every held-out flight.  Since the engage window (referee.hpp) the
-    // approach is short of it (1.09 measured, on both rigs): the quasi-optimum's answer to
-    // JSBSim's start-up jolt is felt after the window (docs/perception.md, "The engage
-    // window"); held to what it does.
-    const bool short_of_it = std::string(name) == "approach-touchdown";
-    EXPECT_LT(ratio, short_of_it ? 1.12 : 1.0) << m.name << " " << name;
+    // Issue 40 asks < 1 on every held-out flight: flown from the end of the host's start-up
+    // (hosts::in_startup), the approach is too (0.966 and 0.965 measured).
+    EXPECT_LT(ratio, 1.0) << m.name << " " << name;
     ASSERT_TRUE(sum.dropped.has_value());
     std::printf("%s %s: E/E_fixed %.3f, tilt up to %.2f deg\n", m.name.c_str(), name, ratio,
                 sum.dropped->tilt_max * 180 / M_PI);

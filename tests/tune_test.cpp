@@ -81,9 +81,10 @@ TEST(Tune, NeverWorseThanTheStartAndWithinBounds) {
   const auto flights = task_flights();
   const app::Laws base = task_laws();
   const auto knobs = tune::knobs(app::Algorithm::kQuasiOptimum, base);
-  // The quasi-optimum's knobs: eps, T, k, k_beta, k_omega, β²_Amax, d, six stabilisers,
-  // the three extensions of errata item 28 and the four law limits of either law.
-  ASSERT_EQ(knobs.size(), 22U);
+  // The quasi-optimum's knobs: eps, T, k, k_beta, k_omega, β²_Amax, d, five stabilisers
+  // (tilt_gain_fraction, a stability bound, is not tuned), the three extensions of errata
+  // item 28 and the four law limits of either law.
+  ASSERT_EQ(knobs.size(), 21U);
   EXPECT_EQ(knobs[0].name, "T");
   EXPECT_NEAR(knobs[1].lo, base.quasi.eps / 100, 1e-15);  // eps: around the base, ÷/× 100
   EXPECT_EQ(knobs[6].name, "d_x");

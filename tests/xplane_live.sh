@@ -21,7 +21,8 @@ source "$(dirname "$0")/live_lib.sh"
 port=$((6000 + $$ % 500 * 6))
 flight="$data/pullup.csv"
 args=(--machine report-gantry --preset landing-case1-stable --h 0.05)
-"$cli" replay "$flight" "${args[@]}" -o "$dir/flight.csv" > /dev/null
+flown_after_startup "$flight" "$dir/flown.csv"
+"$cli" replay "$dir/flown.csv" "${args[@]}" -o "$dir/flight.csv" > /dev/null
 
 for mode in rref data; do
   p=$port q=$((port + 1)) x=$((port + 2)); port=$((port + 3))
@@ -55,7 +56,11 @@ for mode in rref data; do
       { echo "rref: the bridge did not renew and end its 10 subscriptions"; exit 1; }
   fi
   same_as_replay "$mode" "$dir/$mode.rec" xplane "${args[@]}"
-  python3 "$tools/compare_columns.py" "$dir/$mode.csv" "$dir/flight.csv" --tolerance 1e-4 --relative |
+  # Against the flight itself, to X-Plane's float32 rounding; not the false-cue flags, which
+  # are sign tests: on the law's first steps after the settle the cab's cue is near 0 (the
+  # fade's start), and the rounding can flip its sign (the cues themselves are compared).
+  python3 "$tools/compare_columns.py" "$dir/$mode.csv" "$dir/flight.csv" --tolerance 1e-4 --relative \
+    --skip false_cues_beta,false_cues_omega |
     sed "s/^/$mode, against the flight's own replay: /"
   check_platform "$mode" report-gantry 60
 done

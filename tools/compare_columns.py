@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 """Compares two CSV files on the columns they share (by name), row by row, as numbers.
 
-Usage: compare_columns.py A.csv B.csv [--tolerance T] [--relative]   (default T = 0: exactly equal)
+Usage: compare_columns.py A.csv B.csv [--tolerance T] [--relative] [--skip C1,C2]   (default T = 0: exactly equal)
 --relative: a difference is over max(1, |a|, |b|) (ratios such as M_omega reach 1e24).
+--skip: columns not compared (a flag that is a sign test, where the inputs are rounded).
 Lines starting with '#' are skipped; a value empty in both (undefined) is equal.  Exit status 1 on the first difference beyond T.
 Standard library only, so any python3 runs it.
 """
@@ -22,10 +23,15 @@ def main(argv):
         i = argv.index("--tolerance")
         tol = float(argv[i + 1])
         argv = argv[:i] + argv[i + 2:]
+    skip = set()
+    if "--skip" in argv:
+        i = argv.index("--skip")
+        skip = set(argv[i + 1].split(","))
+        argv = argv[:i] + argv[i + 2:]
     relative = "--relative" in argv
     argv = [x for x in argv if x != "--relative"]
     a, b = rows(argv[1]), rows(argv[2])
-    shared = [c for c in a[0].keys() if c in b[0]]
+    shared = [c for c in a[0].keys() if c in b[0] and c not in skip]
     if len(a) != len(b):
         print(f"{len(a)} rows against {len(b)}")
         return 1

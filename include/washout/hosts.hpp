@@ -79,6 +79,44 @@ namespace detail {
   return scale * a_ned;
 }
 
+/// A host's start-up, s: JSBSim and FlightGear count their time from the start of a run,
+/// and their first seconds are the flight model settling from its initial conditions, which
+/// no washout could or should cue (JSBSim's approach: the pilot's specific force from 0.40 g
+/// at t = 0 to 1.06 g at 1 s).  Measured on the five recorded JSBSim flights: under the
+/// default referee the still cab's Σẽ² stops growing by 3 s (docs/perception.md, "A host's
+/// start-up").
+inline constexpr double kHostStartup = 3.0;
+
+/// Whether a frame at host time t is in its host's start-up: not flown.  A replay of a
+/// host's log or recording begins after it (replay::FrameReader, live::recorded_frames),
+/// and the live bridge begins no engagement on such a frame (live::Bridge; it measures the
+/// host's step on them): so neither the start-up nor a washout's answer to it reaches the
+/// cab, in every front end that reads host time.
+[[nodiscard]] inline bool in_startup(double t) {
+  return t < kHostStartup;
+}
+
+/// The step of a host's frames from an interval of their times and the times' printing
+/// (`resolution`, the finer of the times' io::printed_resolution; 0: exact): 1/n s for the
+/// whole rate n Hz that the interval is within `resolution` of (JSBSim's 120 Hz, printed
+/// 0.008333333333 − 0 at the start of a log and 3.008333333 − 3 after its start-up), else
+/// the interval rounded to `resolution`.  So the step does not depend on which frames it is
+/// measured on: a replay measures its first two, the live bridge the median of its first few.
+[[nodiscard]] inline double step_of(double interval, double resolution) {
+  if (!(resolution > 0 && interval > 0)) return interval;
+  const double rate = std::round(1.0 / interval);
+  if (rate >= 1.0 && std::abs(1.0 / rate - interval) <= resolution) return 1.0 / rate;
+  return std::round(interval / resolution) * resolution;
+}
+
+/// How near a step must be to a whole rate's period to be that period, relative: the law's
+/// step from a host's (app::motion_system) is hosts::step_of(step, kRateResolution · step),
+/// so a front end handed 3.008333333 − 3 (a converted log's times, the C host's and Python's
+/// dt) runs the same 1/120-s law as the CLI that read the times' printing.  1 ppm: far
+/// above a double's rounding of a period (1e-16) and a 9-digit print's (4e-8 at 120 Hz),
+/// far below any rate a host is set to (the nearest whole rates to 1 kHz differ by 1e-3).
+inline constexpr double kRateResolution = 1e-6;
+
 /// The plausibility ranges of a host's frame: what no flight gives, so that a frame
 /// beyond them is corrupt or hostile, not motion (the live bridge refuses it).  Chosen
 /// wide of every aircraft: Euler angles as hosts publish them (φ, ψ within ±2π, θ within

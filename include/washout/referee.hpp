@@ -116,6 +116,34 @@ struct JndScale {
   return r;
 }
 
+/// The cab cues c that cost nothing against the aircraft's a (cue_error's ẽ = 0, the JND
+/// form), an interval [lo, hi] shrunk by a relative 1e-9 so that every c inside gives ẽ = 0
+/// exactly in floating point as well (a caller skips cue_error there; the edges, where
+/// rounding decides, it leaves to cue_error).  N is odd and increasing, N⁻¹(y) =
+/// sign(y) θ (e^{W|y|} − 1)/W: within one JND of N(a), c ∈ [N⁻¹(N(a) − 1), N⁻¹(N(a) + 1)];
+/// where a is not felt (|a| ≤ θ) a felt c is a false cue, so also |c| ≤ N⁻¹(1); where a is
+/// felt the one-JND interval already excludes every c of the other sign past N⁻¹(1).
+/// The earlier form: an empty interval (lo > hi; its cue_error is cheap).
+struct DeadZone {
+  double lo, hi;
+};
+[[nodiscard]] inline DeadZone jnd_dead_zone(double a, double n_a, double threshold,
+                                            const ErrorMeasure& m) {
+  if (m.form != ErrorMeasure::Form::kJnd) return {1.0, -1.0};
+  const auto inverse = [&](double y) {
+    const double u = m.weber > 0 ? std::expm1(m.weber * std::abs(y)) / m.weber : std::abs(y);
+    return (y < 0 ? -1.0 : 1.0) * threshold * u;
+  };
+  double lo = inverse(n_a - 1), hi = inverse(n_a + 1);
+  if (std::abs(a) <= threshold) {
+    const double felt = inverse(1.0);
+    lo = std::max(lo, -felt);
+    hi = std::min(hi, felt);
+  }
+  const double shrink = 1e-9 * (std::abs(lo) + std::abs(hi)) + 1e-300;
+  return {lo + shrink, hi - shrink};
+}
+
 /// ẽ of the cab's perceived cue c against the aircraft's a, absolute threshold θ (> 0).
 [[nodiscard]] inline CueError cue_error(double c, double a, double threshold,
                                         const ErrorMeasure& m) {
@@ -166,19 +194,13 @@ class CabMotion {
   Pose previous_{}, now_{};  // q_{k−1}, q_k: neutral at the start
 };
 
-/// A host's start-up, s: the first seconds of a flight from its initial conditions (JSBSim's
-/// settling from trim), which no washout could or should cue.  Measured on the five recorded
-/// JSBSim flights: under the default referee the still cab's Σẽ² stops growing by 3 s
-/// (docs/perception.md, "The engage window").
-inline constexpr double kHostStartup = 3.0;
-
 /// The engage window: the seconds from a run's first sample on a machine that no E counts,
-/// the one definition every scorer uses (the session, `score`, the optimum): the longer of
-/// the machine's engage fade (until it ends the cab is still fading in from its park pose,
-/// pipeline.hpp, for every washout and for the optimum alike) and the host's start-up.  A
-/// run without a machine (the report's replays) has none.
+/// the one definition every scorer uses (the session, `score`, the optimum): the machine's
+/// engage fade (until it ends the cab is still fading in from its park pose, pipeline.hpp,
+/// for every washout and for the optimum alike).  A host's start-up is not in it: it is not
+/// flown at all (hosts::in_startup).  A run without a machine (the report's replays) has none.
 [[nodiscard]] inline double engage_window(const Machine& machine) {
-  return std::max(machine.engage_time, kHostStartup);
+  return machine.engage_time;
 }
 
 /// The samples of step h that a window of `seconds` leaves out: those at t_k < seconds.

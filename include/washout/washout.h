@@ -72,7 +72,9 @@ typedef struct washout_config {
                           for the quasi-optimum; for the classical, its index weights, heading
                           and law limits, or NULL for the defaults */
   const char* machine; /* a built-in machine name (washout machines) or a machine file: required */
-  double dt;           /* the nominal frame time, s: 1e-4 to 0.1 (10 kHz to 10 Hz) */
+  double dt;           /* the nominal frame time, s: 1e-4 to 0.1 (10 kHz to 10 Hz); within 1 ppm
+                          of a whole rate's period (1/120 computed or printed in floating point),
+                          the law runs at that period, as every front end does */
   int heading;         /* WASHOUT_HEADING_*; 0 takes the default, the yaw washout */
   const char*
       algorithm;           /* "quasi-optimum" or "classical"; NULL: the quasi-optimum.  A later

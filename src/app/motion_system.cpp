@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 #include <utility>
+#include <washout/hosts.hpp>
 
 #include "machine_file.hpp"
 #include "preset_file.hpp"
@@ -59,7 +60,9 @@ std::optional<Machine> load_machine(const std::string& name_or_file) {
 
 MotionSystem motion_system(const Choices& c, double step, std::optional<Machine> machine) {
   const Choices all = expanded(c);
-  MotionSystem system = MotionSystem::of(resolve(all, step), all.algorithm(), std::move(machine));
+  const double law_step = hosts::step_of(step, hosts::kRateResolution * step);
+  MotionSystem system =
+      MotionSystem::of(resolve(all, law_step), all.algorithm(), std::move(machine));
   system.referee = find_referee(all.referee());
   return system;
 }

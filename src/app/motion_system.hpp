@@ -54,7 +54,8 @@ struct MotionSystem {
 };
 
 /// The one call every front end makes: the choices' preset file (if any) applied under them
-/// (app::with_preset_file), the laws resolved at `step` (app::resolve), the algorithm chosen
+/// (app::with_preset_file), the laws resolved at the host's `step` (app::resolve; a step
+/// within hosts::kRateResolution of a whole rate's period at that period), the algorithm chosen
 /// (or the file's), on the machine chosen (a built-in name or a machine file; none:
 /// unlimited).  Throws OptionError naming the option at fault (--machine for a machine file).
 [[nodiscard]] MotionSystem motion_system(const Choices& c, double step);

@@ -104,7 +104,9 @@ const std::vector<ParameterEntry> kTable = {
    TuneRange{0.05, 1.0, false}, QUASI(rotation_scale)},
   {"tilt_gain_fraction", Scope::kQuasiOptimum, 1, "", 1, "", 0, 1, false, false,
    "bound on the gamma loop's gain, a fraction (< 1) of its stability limit (0: free)", "0.4",
-   TuneRange{0.05, 0.95, false}, QUASI(tilt_gain_fraction)},
+   // Not tuned: a stability bound, which on the tuning flights (flown, after the host's
+   // start-up) binds nowhere in 0.05-0.95 (tracking E 4.6192 at 0.95, 4.6188 at 1e-4).
+   std::nullopt, QUASI(tilt_gain_fraction)},
   // The classical washout (classical.hpp).
   {"classical_scale", Scope::kClassical, 1, "", 1, "", 0, kInf, true, false,
    "classical: specific-force scale, every axis", "0.5", TuneRange{0.1, 1.0, false},
@@ -142,7 +144,7 @@ const std::vector<ParameterEntry> kTable = {
    "bound on the cab's acceleration per axis (0: free; the classical's default 15)", "6",
    TuneRange{1.0, 15.0, true}, BOTH(limits.accel)},
   {"attitude_accel_limit", Scope::kCommon, 1, "deg/s^2", kDeg, "", 0, kInf, false, false,
-   "bound on the gimbals' angular acceleration (0: free; the classical's default 100)", "40",
+   "bound on the gimbals' angular acceleration (0: free; the classical's default 100)", "20",
    TuneRange{10.0, 100.0, true}, BOTH(limits.attitude_accel)},
   // The motion system around the law.
   {"algorithm", Scope::kSystem, 1, "", 1, algorithm_words(), 0, 0, false, false,

@@ -102,7 +102,8 @@ int cmd_live(const washout::live::Options& options, const washout::live::Endpoin
   const washout::live::Counts& n = bridge.counts();
   std::printf(
       "datagrams %zu: frames %zu, labels %zu, garbage %zu, truncated %zu, unlabelled %zu, "
-      "duplicate %zu, late %zu, paused %zu, ignored %zu (of the frames: off-step %zu, refused "
+      "duplicate %zu, late %zu, paused %zu, start-up %zu, ignored %zu (of the frames: off-step "
+      "%zu, refused "
       "%zu); steps filled %zu, without a frame %zu; time jumps %zu; frame-rate changes %zu; "
       "off real time %zu; watchdog parks %zu; controls %zu; packets sent %zu, limited at the "
       "tick %zu, starved %zu, playback skips %zu; foreign %zu, implausible %zu, labels refused "
@@ -110,10 +111,10 @@ int cmd_live(const washout::live::Options& options, const washout::live::Endpoin
       "%zu, ahead of the wall clock %zu, controls refused %zu, late writes %zu, event lines "
       "dropped %zu\n",
       n.datagrams, n.frames, n.labels, n.garbage, n.truncated, n.unlabelled, n.duplicate, n.late,
-      n.paused, n.ignored, n.off_step, n.refused, n.filled, n.idle_steps, n.jumps, n.rate_changes,
-      n.not_real_time, n.watchdog_parks, n.controls, n.commands, n.limited, n.starved, n.skipped,
-      n.foreign, n.implausible, n.labels_refused, n.bad_step, n.ahead, n.controls_refused,
-      n.late_writes, n.events_dropped);
+      n.paused, n.startup, n.ignored, n.off_step, n.refused, n.filled, n.idle_steps, n.jumps,
+      n.rate_changes, n.not_real_time, n.watchdog_parks, n.controls, n.commands, n.limited,
+      n.starved, n.skipped, n.foreign, n.implausible, n.labels_refused, n.bad_step, n.ahead,
+      n.controls_refused, n.late_writes, n.events_dropped);
   law_log.report("log", logs.law);
   machine_log.report("machine log", logs.machine);
   const washout::live::Percentiles l = washout::live::percentiles(bridge.latencies());

@@ -48,9 +48,10 @@ TableSummary summarise(const std::vector<Verdict>& verdicts) {
 
 double start_spread(const std::string& preset_file) {
   const nlohmann::json tuned = nlohmann::json::parse(app::read_preset_file(preset_file).tuned_json);
-  if (!tuned.contains("starts") || tuned.at("starts").empty()) return 0.0;
-  const std::vector<double> s = tuned.at("starts").get<std::vector<double>>();
-  return *std::max_element(s.begin(), s.end()) - *std::min_element(s.begin(), s.end());
+  if (!tuned.contains("starts") || tuned.at("starts").size() < 2) return 0.0;
+  std::vector<double> s = tuned.at("starts").get<std::vector<double>>();
+  std::partial_sort(s.begin(), s.begin() + 2, s.end());
+  return s[1] - s[0];
 }
 
 std::vector<TunedComparison> compare_tuned(

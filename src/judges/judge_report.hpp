@@ -54,8 +54,11 @@ struct Best {
 };
 [[nodiscard]] Best best_contestants(const TableSummary& summary);
 
-/// The spread of a tuned file's starts: the largest minus the smallest of the objective
-/// `washout tune` reached from each start (its "tuned"."starts"; 0 for a file without them).
+/// The spread of a tuned file's starts: how much its best depends on the start, the next
+/// best minus the best of the objectives `washout tune` reached from each start (its
+/// "tuned"."starts"; 0 for a file with fewer than two).  Not the largest minus the smallest:
+/// one start that diverged (12.77 against 0.88 for hexapod-generic's quasi-optimum) would make
+/// every margin a tie.
 [[nodiscard]] double start_spread(const std::string& preset_file);
 
 /// The two tuned files on one machine: each one's geometric mean of E/E_fixed over the

@@ -52,12 +52,15 @@ PerceptualObjective::PerceptualObjective(const std::vector<replay::Frame>& frame
              e_fixed,
              b * b,
              std::vector<double>(6 * n_),
+             std::vector<DeadZone>(6 * n_),
              std::vector<double>(6 * n_)};
     m.threshold << r.model.omega_threshold, r.model.force_threshold;
-    for (std::size_t j = 0; j < 6 * n_; ++j)
-      m.n_aircraft[j] = jnd_scale(dynamics_[d].perceived_aircraft[j],
-                                  m.threshold[static_cast<Eigen::Index>(j % 6)], r.measure.weber)
-                            .n;
+    for (std::size_t j = 0; j < 6 * n_; ++j) {
+      const double a = dynamics_[d].perceived_aircraft[j];
+      const double theta = m.threshold[static_cast<Eigen::Index>(j % 6)];
+      m.n_aircraft[j] = jnd_scale(a, theta, r.measure.weber).n;
+      m.dead[j] = jnd_dead_zone(a, m.n_aircraft[j], theta, r.measure);
+    }
     members_.push_back(std::move(m));
   }
 }
@@ -76,10 +79,16 @@ double PerceptualObjective::evaluate(const std::vector<Vector3d>& omega,
       for (Member& m : members_) {
         if (m.dynamics != d) continue;
         for (std::size_t i = 0; i < 6; ++i) {
-          const CueError e = cue_error(channel(y, i), ya[6 * k + i], m.n_aircraft[6 * k + i],
+          const std::size_t j = 6 * k + i;
+          const double c = channel(y, i);
+          if (c >= m.dead[j].lo && c <= m.dead[j].hi) {  // ẽ = 0: no logarithm to take
+            m.de2[j] = 0.0;
+            continue;
+          }
+          const CueError e = cue_error(c, ya[j], m.n_aircraft[j],
                                        m.threshold[static_cast<Eigen::Index>(i)], m.measure);
           m.e2 += e.e * e.e;
-          m.de2[6 * k + i] = 2 * e.e * e.de_dc;
+          m.de2[j] = 2 * e.e * e.de_dc;
         }
       }
     }

@@ -70,6 +70,7 @@ class PerceptualObjective {
     std::size_t dynamics;
     double e_fixed, scale;           ///< scale: D_m
     std::vector<double> n_aircraft;  ///< N(a) per sample and channel (referee.hpp)
+    std::vector<DeadZone> dead;      ///< the cab cues of ẽ = 0 there (jnd_dead_zone)
     std::vector<double> de2;
     double e2 = 0, total = 0, ratio2 = 0;
   };

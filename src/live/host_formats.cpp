@@ -106,9 +106,12 @@ std::vector<replay::Frame> recorded_frames(const std::string& path, std::string_
     }
     return false;
   };
-  replay::FrameSource source(read, step, [&](std::size_t at, bool, const std::string& what) {
-    throw io::CsvError(path, at > 0 ? at : line_number, 0, what);
-  });
+  replay::FrameSource source(
+      read, step,
+      [&](std::size_t at, bool, const std::string& what) {
+        throw io::CsvError(path, at > 0 ? at : line_number, 0, what);
+      },
+      true);  // a host's recording: its start-up is not flown
   std::vector<replay::Frame> frames;
   replay::Frame f;
   while (source.next(f)) frames.push_back(f);

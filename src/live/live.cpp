@@ -155,7 +155,9 @@ void Bridge::measure(const Decoded& d, double now) {
     intervals.push_back(measuring_[i].first.frame.t - measuring_[i - 1].first.frame.t);
   std::vector<double> sorted = intervals;
   std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
-  host_interval_ = sorted[sorted.size() / 2];
+  double resolution = measuring_.front().first.resolution;
+  for (const auto& m : measuring_) resolution = std::min(resolution, m.first.resolution);
+  host_interval_ = hosts::step_of(sorted[sorted.size() / 2], resolution);
   if (!options_.h && !(host_interval_ >= kMinStep && host_interval_ <= kMaxStep)) {
     ++counts_.bad_step;
     event("host frame interval " + io::format_double(host_interval_) + " s outside [" +
@@ -240,6 +242,10 @@ void Bridge::accept(const Decoded& d, double now) {
   if (st == MachineState::kParking || estop_ || platform_.stopped() ||
       (st == MachineState::kParked && !armed_)) {
     ++counts_.ignored;
+    return;
+  }
+  if (st == MachineState::kParked && hosts::in_startup(d.frame.t)) {
+    ++counts_.startup;  // the host's start-up: no engagement begins on it (hosts.hpp)
     return;
   }
   if (st == MachineState::kParked) {  // a new engagement

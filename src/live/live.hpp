@@ -94,6 +94,7 @@ struct Counts {
   std::size_t refused = 0;           ///< the pipeline refused the step
   std::size_t ignored = 0;           ///< arrived while parking, parked by command, or interrupted
   std::size_t paused = 0;            ///< FlightGear frames with its freeze flag set
+  std::size_t startup = 0;           ///< frames of the host's start-up not engaged on (hosts.hpp)
   std::size_t rate_changes = 0;      ///< times the host's frame rate was seen to change
   std::size_t not_real_time = 0;     ///< times the host was seen off real time (× 0.8 … 1.25)
   std::size_t watchdog_parks = 0;    ///< parks because the host fell silent

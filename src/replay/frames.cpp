@@ -101,8 +101,11 @@ JsbsimColumns columns_of(const io::CsvReader& csv, InputFormat format) {
 }
 }  // namespace
 
-FrameSource::FrameSource(Read read, std::optional<double> step, Fail fail)
-    : read_(std::move(read)), fail_(std::move(fail)), uniform_check_(!step.has_value()) {
+FrameSource::FrameSource(Read read, std::optional<double> step, Fail fail, bool host_time)
+    : read_(std::move(read)),
+      fail_(std::move(fail)),
+      uniform_check_(!step.has_value()),
+      host_time_(host_time) {
   if (step) {
     if (!(std::isfinite(*step) && *step > 0)) fail_(0, false, "step h must be finite and > 0");
     step_ = *step;
@@ -116,18 +119,34 @@ FrameSource::FrameSource(Read read, std::optional<double> step, Fail fail)
   if (!read_(second, second_resolution))
     fail_(first.line, false, "one data row: give --h to set the step");
   if (!(second.t > first.t)) fail_(second.line, true, "time does not increase strictly");
-  step_ = second.t - first.t;
+  step_ = hosts::step_of(second.t - first.t, std::min(first_resolution, second_resolution));
   clock_ = FrameClock(step_);
   (void)clock_.next(first.t, first_resolution);
   (void)clock_.next(second.t, second_resolution);
   last_t_ = second.t;
   pending_ = first;
   second_ = second;
+  if (!host_time_ || !hosts::in_startup(first.t)) return;
+  // The host's start-up, after the step is measured on it: the first frame flown starts
+  // the clock afresh, and each after it must be one step later.
+  Frame f = second;
+  double resolution = second_resolution;
+  while (hosts::in_startup(f.t)) {
+    if (!read_(f, resolution)) fail_(0, false, "no data rows after the host's start-up");
+    if (!(f.t > *last_t_)) fail_(f.line, true, "time does not increase strictly");
+    last_t_ = f.t;
+  }
+  clock_ = FrameClock(step_);
+  (void)clock_.next(f.t, resolution);
+  pending_ = f;
+  second_.reset();
 }
 
 bool FrameSource::read(Frame& f) {
   double resolution = 0;
-  if (!read_(f, resolution)) return false;
+  do {  // with a step given: the host's start-up is not read
+    if (!read_(f, resolution)) return false;
+  } while (host_time_ && !last_t_ && hosts::in_startup(f.t));
   if (last_t_ && !(f.t > *last_t_)) fail_(f.line, true, "time does not increase strictly");
   if (!uniform_check_) {
     if (last_t_ && f.t - *last_t_ > kLongestFilledGap) {
@@ -171,7 +190,8 @@ FrameReader::FrameReader(const std::string& path, std::optional<double> step, In
               [this](std::size_t line, bool at_time, const std::string& what) {
                 throw io::CsvError(csv_.path(), line > 0 ? line : csv_.line(),
                                    at_time ? c_.t + 1 : 0, what);
-              }) {}
+              },
+              format != InputFormat::kReplay) {}
 
 bool FrameReader::read(Frame& f, double& resolution) {
   if (!csv_.next()) return false;

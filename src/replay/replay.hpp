@@ -4,6 +4,7 @@
 /// stepping a `washout::Stepper` once per frame with WASHFL's semantics, writing one
 /// output row per frame, and summarising the run (peaks, RMS errors, the index S).
 
+#include <cmath>
 #include <functional>
 #include <iosfwd>
 #include <memory>
@@ -160,7 +161,10 @@ class GapFill {
 /// the frames are placed on its grid by their times, as the live bridge places them: a
 /// frame n steps after the last (FrameClock's steps()) comes n times, the n − 1 before it
 /// at its time minus whole steps (a host slower than the step, as FlightGear is), up to
-/// kLongestFilledGap.
+/// kLongestFilledGap.  A host's input (`host_time`: a host's log or recording) is flown from
+/// the first frame after the host's start-up (hosts::in_startup), as the live bridge engages:
+/// its step is measured on its first frames, as the bridge measures it, and the first frame
+/// flown starts the grid afresh.
 class FrameSource {
  public:
   /// The next frame read, and the resolution its time was printed with (0: exact); false
@@ -169,7 +173,7 @@ class FrameSource {
   /// Throws the front end's error for the frame at `line` (0: none read), `at_time` when it
   /// is the frame's time that is wrong.  Must not return.
   using Fail = std::function<void(std::size_t line, bool at_time, const std::string& what)>;
-  FrameSource(Read read, std::optional<double> step, Fail fail);
+  FrameSource(Read read, std::optional<double> step, Fail fail, bool host_time = false);
   /// The step: the one given, or the input's (from its first two frames).
   [[nodiscard]] double step() const { return step_; }
   /// Next frame on the grid; false at the end.
@@ -180,6 +184,7 @@ class FrameSource {
   Read read_;
   Fail fail_;
   bool uniform_check_;
+  bool host_time_;
   double step_ = 0.0;
   std::optional<Frame> pending_, second_;
   std::optional<double> last_t_;

@@ -29,7 +29,8 @@ and when:
   silence    the stream stops half way, for good
 
 --host-rate HZ decimates to a slower host by host time (20 on a 120-Hz stream sends
-every 6th frame), --seconds S keeps the first S s of host time.  --seed seeds the
+every 6th frame), --from-time T sends from host time T on, --seconds S keeps the first S s
+of host time sent.  --seed seeds the
 random scenarios (default 1).  --log writes one line per frame sent, `SEND_S HOST_T`:
 time.monotonic() just before the send (CLOCK_MONOTONIC, the clock of
 `tools/udp/record.py --arrival`) and the frame's time cell as sent; garbage is not
@@ -145,9 +146,13 @@ def main():
     ap.add_argument("--host-rate", type=float, default=0.0, help="decimate to this host rate")
     ap.add_argument("--seconds", type=float, default=0.0, help="send the first S s of host time")
     ap.add_argument("--wait-for", help="start once this file exists and is not empty")
+    ap.add_argument("--from-time", type=float, default=0.0,
+                    help="send from host time T on (3: after the host's start-up, which the "
+                         "bridge does not fly)")
     a = ap.parse_args()
     labels, frames = read_stream(a.stream)
     step = native_step(frames)
+    frames = [fr for fr in frames if fr[0] >= a.from_time]
     if a.seconds > 0:
         frames = [fr for fr in frames if fr[0] - frames[0][0] < a.seconds]
     if a.host_rate > 0:
