@@ -189,8 +189,9 @@ if(NOT CMAKE_BUILD_TYPE STREQUAL "Debug")
 endif()
 # The per-actuator mapping at the serial port (a pty, tests/mapped_counts.py, any python3):
 # every packet's counts those of the mapping's definition applied by the test to the machine
-# log, on the crank rig (SMC3-style windows, inverts, offset) and report-gantry (Motion4Sim,
-# z up positive).  Timed against the wall clock: not under the sanitizers.
+# log, on the crank rig (SMC3-style windows, inverts, offset), report-gantry (Motion4Sim,
+# z up positive) and the 3-actuator seat (a Maestro, its own three channels only).  Timed
+# against the wall clock: not under the sanitizers.
 if(NOT CMAKE_BUILD_TYPE STREQUAL "Debug")
   add_test(NAME Live.MappedCountsAtTheSerialPort
            COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/mapped_counts.py $<TARGET_FILE:washout-cli>

@@ -8,7 +8,10 @@ computes itself from the bridge's machine log (the crank angles of every packet 
 rad) and the mapping's definition: the stroke's fraction u of the window's width, rounded to
 nearest, from the window's low end up (inverted: from its high end down), the offset added,
 clamped to the window.  Where u is within 1e-6 of a tie either count is taken.  A second
-run on report-gantry with Motion4Sim's frame: z counts the height (up positive).
+run on report-gantry with Motion4Sim's frame: z counts the height (up positive); a third, a
+Pololu Maestro on the 3-actuator seat mover (docs/hosts.md's example): each actuator's
+stroke onto 1000-2000 us in quarter-us, actuator 3 inverted, in the compact protocol's Set
+Target commands on channels 0-2.
 
     mapped_counts.py WASHOUT_CLI DATA_DIR TOOLS_DIR
     (MAPPED_KEEP=DIR keeps the machine logs there)
@@ -80,7 +83,7 @@ def count(value, lo, hi, w_lo, w_hi, invert, offset):
     return {min(max((w_hi - q if invert else w_lo + q) + offset, w_lo), w_hi) for q in options}
 
 
-def check(name, capture, rows, start, packet_size, decode, expected):
+def check(name, capture, rows, start, packet_size, decode, expected, actuators=6):
     if not capture.startswith(start):
         sys.exit(f"{name}: the capture does not open with the start string: {capture[:16].hex()}")
     body = capture[len(start):]
@@ -90,7 +93,7 @@ def check(name, capture, rows, start, packet_size, decode, expected):
     moving = 0
     for k, row in enumerate(rows):
         counts = decode(body[k * packet_size:(k + 1) * packet_size])
-        for i in range(6):
+        for i in range(actuators):
             want = expected(i, float(row[f"actuator_{i + 1}"]))
             if counts[i] not in want:
                 sys.exit(f"{name}: packet {k} (seq {row['seq']}), actuator {i + 1}: count "
@@ -157,3 +160,29 @@ with tempfile.TemporaryDirectory() as tmp:
     z = [float(r["actuator_3"]) for r in rows]
     if not (min(z) < -1e-3 or max(z) > 1e-3):
         sys.exit("motion4sim-gantry: z never left neutral: the height's sign was not exercised")
+
+    # 3. A Pololu Maestro on the 3-actuator seat (docs/hosts.md's example): Set Target, compact
+    # protocol (0x84, channel, target & 0x7F, target >> 7), channels 0-2, 1000-2000 us in
+    # quarter-us, actuator 3 (the rear one) inverted.
+    port += 1
+    with open(os.path.join(data, "machines", "seat-3dof-diy.json")) as f:
+        seat = json.load(f)["actuator"]
+    capture, rows = run_bridge(tmp, "maestro-seat", "seat-3dof-diy",
+                               ["--platform-format", "maestro", "--baud", "115200",
+                                "--maestro-pulse", "1000,2000", "--actuator-map", "3:invert"],
+                               1800)
+
+    def maestro(p):
+        out = []
+        for i in range(3):
+            cmd = p[4 * i:4 * i + 4]
+            if cmd[0] != 0x84 or cmd[1] != i or cmd[2] > 0x7F or cmd[3] > 0x7F:
+                sys.exit(f"maestro-seat: a packet's command {i + 1} is {cmd.hex()}")
+            out.append(cmd[2] | cmd[3] << 7)
+        return out
+
+    check("maestro-seat", capture, rows, b"", 12, maestro,
+          lambda i, v: count(v, seat["min"], seat["max"], 4000, 8000, i == 2, 0), actuators=3)
+    parked = bytes.fromhex("8400702e8401702e8402702e")  # 1500 us on channels 0-2 (docs/hosts.md)
+    if capture[:12] != parked:
+        sys.exit(f"maestro-seat: the first (parked) packet is {capture[:12].hex()}, not {parked.hex()}")

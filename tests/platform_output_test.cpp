@@ -573,6 +573,31 @@ TEST(Maestro, EncoderMapsTheStrokeOnThePulseWidths) {
                       8000 >> 7, 7000 & 0x7F, 7000 >> 7, 4000 & 0x7F, 4000 >> 7, 0x70, 0x2E}));
 }
 
+// A rig of fewer actuators drives only its own channels: the 3-actuator seat's Set Targets on
+// channels 0-2 and none beyond (a channel it lacks may drive another servo); the turntable's
+// one on channel 5, its yaw slot; Set Multiple Targets over the run up to the last actuator,
+// a slot the rig lacks at the stroke's middle (1500 us).
+TEST(Maestro, OnlyTheRigsOwnActuators) {
+  PlatformOutput o;
+  o.format = "maestro";
+  const Machine seat = seat_3dof_diy();
+  Vector6d a = Vector6d::Zero();
+  a.head<3>() << seat.seat.actuator_min, seat.seat.actuator_max,
+      0.5 * (seat.seat.actuator_min + seat.seat.actuator_max);
+  EXPECT_BYTES(live::make_encoder(o, seat)->encode(0, command_with_actuators(a)),
+               documented_set_target(0, 4000) + documented_set_target(1, 8000) +
+                   documented_set_target(2, 6000));
+  const Machine yaw = yaw_turntable();
+  Vector6d b = Vector6d::Zero();
+  b[5] = M_PI / 2;  // a quarter turn of the continuous axis's ±π: 1750 us
+  EXPECT_BYTES(live::make_encoder(o, yaw)->encode(0, command_with_actuators(b)),
+               documented_set_target(5, 7000));
+  o.maestro_multiple = true;
+  EXPECT_BYTES(live::make_encoder(o, yaw)->encode(0, command_with_actuators(b)),
+               bytes({0x9F, 6, 0, 0x70, 0x2E, 0x70, 0x2E, 0x70, 0x2E, 0x70, 0x2E, 0x70, 0x2E,
+                      7000 & 0x7F, 7000 >> 7}));
+}
+
 // The default range rests at 1500 us, where servos rest: a stroke's middle, on a hexapod's
 // legs and a crank rig's cranks, is the guide's 1500-us target (6000 quarter-us), where the
 // Maestro's own 992-2000 would give 1496.

@@ -252,7 +252,7 @@ class TemplateEncoder : public PlatformEncoder {
 
 class MaestroEncoder : public PlatformEncoder {
  public:
-  MaestroEncoder(const PlatformOutput& o, Ranges r)
+  MaestroEncoder(const PlatformOutput& o, Ranges r, const Machine& m)
       : channel_(o.maestro_channel),
         device_(o.maestro_device),
         multiple_(o.maestro_multiple),
@@ -261,16 +261,25 @@ class MaestroEncoder : public PlatformEncoder {
                  static_cast<std::uint32_t>(std::lround(4.0 * o.maestro_max_us))}) {
     start_ = unescape(o.start, "start");
     stop_ = unescape(o.stop, "stop");
+    for (int i = 0; i < 6; ++i) {
+      present_[static_cast<std::size_t>(i)] = m.has_actuator(i);
+      if (m.has_actuator(i)) last_ = i;
+    }
   }
 
+  // A target for each of the machine's actuators, on its channel (a seat mover's 3 on
+  // channels 0-2, its yaw axis on 5): none for a slot the rig lacks, whose servo channel may
+  // drive something else.  Set Multiple Targets takes a run of channels: up to the last
+  // actuator, a slot the rig lacks inside it at its stroke's middle (1500 us by default).
   [[nodiscard]] std::string encode(std::uint32_t, const PlatformCommand& c) const override {
-    std::vector<std::uint32_t> targets(6);
-    for (std::size_t i = 0; i < 6; ++i)
+    std::vector<std::uint32_t> targets(static_cast<std::size_t>(last_) + 1);
+    for (std::size_t i = 0; i < targets.size(); ++i)
       targets[i] = counts_(i, c.actuators[static_cast<Eigen::Index>(i)]);
     if (multiple_) return maestro_set_multiple_targets(channel_, targets, device_);
     std::string s;
-    for (int i = 0; i < 6; ++i)
-      s += maestro_set_target(channel_ + i, targets[static_cast<std::size_t>(i)], device_);
+    for (int i = 0; i <= last_; ++i)
+      if (present_[static_cast<std::size_t>(i)])
+        s += maestro_set_target(channel_ + i, targets[static_cast<std::size_t>(i)], device_);
     return s;
   }
 
@@ -278,6 +287,8 @@ class MaestroEncoder : public PlatformEncoder {
   int channel_, device_;
   bool multiple_;
   ActuatorCounts counts_;
+  std::array<bool, 6> present_{};
+  int last_ = 0;
 };
 
 // Motion4Sim's Direct Motion Mode frame as FlyPT Mover writes it for 6 DOF.
@@ -460,7 +471,7 @@ std::unique_ptr<PlatformEncoder> make_encoder(const PlatformOutput& o, const Mac
   if (o.format == "csv") return std::make_unique<PacketEncoder>(PlatformFormat::kCsv, start, stop);
   if (o.format == "binary")
     return std::make_unique<PacketEncoder>(PlatformFormat::kBinary, start, stop);
-  if (o.format == "maestro") return std::make_unique<MaestroEncoder>(o, r);
+  if (o.format == "maestro") return std::make_unique<MaestroEncoder>(o, r, m);
   using E = TemplateEncoder::Encoding;
   std::vector<Piece> pieces;
   if (o.format == "motion4sim") {

@@ -33,8 +33,9 @@ python3 "$tools/udp/replay.py" "$stream" "127.0.0.1:$port" --rate 3000 > /dev/nu
 wait "$bridge" || { cat "$dir/live.err"; echo "the bridge did not exit 0"; exit 1; }
 wait "$capture"
 tr -d '\r' < "$dir/live.out"
-grep -q "frames 15122, labels 1, garbage 0" "$dir/live.out" ||
-  { echo "the bridge did not take the stream's 15122 frames"; exit 1; }
+# 15122 frames: the first 360 (3 s at 120 Hz) the host's start-up, not flown (hosts.hpp).
+grep -q "frames 14762, labels 1, garbage 0" "$dir/live.out" && grep -q "start-up 360, " "$dir/live.out" ||
+  { echo "the bridge did not take the stream's 15122 frames (14762 flown)"; exit 1; }
 
 check_platform platform report-gantry 60
 echo "1: $(wc -l < "$dir/platform.cap") platform packets captured, inside report-gantry"
